@@ -1,0 +1,132 @@
+//! Friction against sliding speed (Eq. 15 and the exponential law model.md §5 allows).
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FrictionLaw {
+    /// μ = μ0 − β·Vs, floored at μmin (Eq. 15).
+    Linear,
+    /// μ = μk + (μ0 − μk)·exp(−Vs/vS).
+    Exponential,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrictionParams {
+    pub law: FrictionLaw,
+    /// μ0, static coefficient [1].
+    pub static_coefficient: f64,
+    /// μmin, floor of the linear law [1].
+    pub minimum_coefficient: f64,
+    /// μk, high-speed limit of the exponential law [1].
+    pub kinetic_coefficient: f64,
+    /// β of Eq. 15 and 19 [s/m].
+    pub speed_decay_s_per_m: f64,
+    /// vS of the exponential law [m/s].
+    pub stribeck_speed_m_per_s: f64,
+    /// Road condition: multiplies the whole law (1 dry, about 0.6 wet, 0.2 snow).
+    pub road_scale: f64,
+}
+
+impl Default for FrictionParams {
+    /// Table 6: μ0 = 1, β = 0.005 s/m; μk and vS for the exponential law.
+    fn default() -> Self {
+        FrictionParams {
+            law: FrictionLaw::Linear,
+            static_coefficient: 1.0,
+            minimum_coefficient: 0.0,
+            kinetic_coefficient: 0.7,
+            speed_decay_s_per_m: 0.005,
+            stribeck_speed_m_per_s: 10.0,
+            road_scale: 1.0,
+        }
+    }
+}
+
+impl FrictionParams {
+    /// Available friction μ(Vs) at a sliding speed magnitude.
+    #[inline]
+    pub fn coefficient(&self, sliding_speed_m_per_s: f64) -> f64 {
+        let u = sliding_speed_m_per_s.abs();
+        let mu = match self.law {
+            FrictionLaw::Linear => (self.static_coefficient - self.speed_decay_s_per_m * u)
+                .max(self.minimum_coefficient),
+            FrictionLaw::Exponential => {
+                self.kinetic_coefficient
+                    + (self.static_coefficient - self.kinetic_coefficient)
+                        * (-u / self.stribeck_speed_m_per_s).exp()
+            }
+        };
+        self.road_scale * mu.max(0.0)
+    }
+
+    /// −dμ/dVs ≥ 0: the β that sets Eq. 19's relaxation, taken locally for the exponential law.
+    /// Zero where friction does not fall with speed, so that Vs then follows Vslip at once.
+    #[inline]
+    pub fn decay_slope_s_per_m(&self, sliding_speed_m_per_s: f64) -> f64 {
+        let u = sliding_speed_m_per_s.abs();
+        let slope = match self.law {
+            FrictionLaw::Linear => {
+                if self.static_coefficient - self.speed_decay_s_per_m * u > self.minimum_coefficient
+                {
+                    self.speed_decay_s_per_m
+                } else {
+                    0.0
+                }
+            }
+            FrictionLaw::Exponential => {
+                (self.static_coefficient - self.kinetic_coefficient) / self.stribeck_speed_m_per_s
+                    * (-u / self.stribeck_speed_m_per_s).exp()
+            }
+        };
+        (self.road_scale * slope).max(0.0)
+    }
+
+    /// The static limit μ(0) that decides where sliding starts.
+    #[inline]
+    pub fn static_limit(&self) -> f64 {
+        self.coefficient(0.0)
+    }
+
+    /// The largest μ the law can reach: the bound on |Fx|/Fz.
+    pub fn max_coefficient(&self) -> f64 {
+        let top = match self.law {
+            FrictionLaw::Linear => self.static_coefficient.max(self.minimum_coefficient),
+            FrictionLaw::Exponential => self.static_coefficient.max(self.kinetic_coefficient),
+        };
+        self.road_scale * top.max(0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slope_is_minus_the_derivative() {
+        for law in [FrictionLaw::Linear, FrictionLaw::Exponential] {
+            let f = FrictionParams {
+                law,
+                road_scale: 0.6,
+                ..FrictionParams::default()
+            };
+            for u in [0.5, 3.0, 20.0] {
+                let d = 1e-6;
+                let numeric = -(f.coefficient(u + d) - f.coefficient(u - d)) / (2.0 * d);
+                assert!(
+                    (numeric - f.decay_slope_s_per_m(u)).abs() < 1e-8,
+                    "{law:?} {u}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn linear_law_is_floored() {
+        let f = FrictionParams {
+            minimum_coefficient: 0.3,
+            speed_decay_s_per_m: 0.1,
+            ..FrictionParams::default()
+        };
+        assert_eq!(f.coefficient(100.0), 0.3);
+        assert_eq!(f.decay_slope_s_per_m(100.0), 0.0);
+        assert!((f.coefficient(2.0) - 0.8).abs() < 1e-15);
+    }
+}

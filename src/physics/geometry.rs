@@ -1,0 +1,243 @@
+//! Tire deflection and contact length (Eq. 2–5, 9) and the contact that follows from them.
+
+use super::error::{finite, ContactError};
+use super::pressure::{PressureProfile, PressureShape};
+
+/// Constants of one tire, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TireParams {
+    /// R0, free radius [m].
+    pub free_radius_m: f64,
+    /// wc, contact width, taken constant [m].
+    pub contact_width_m: f64,
+    /// C1 of Eq. 2 [m²/N].
+    pub deflection_c1_m2_per_n: f64,
+    /// C2 of Eq. 2 [m·Pa/N = 1/m].
+    pub deflection_c2_per_m: f64,
+    /// po, carcass structural rigidity [Pa].
+    pub carcass_rigidity_pa: f64,
+    /// A of Eq. 4 [1].
+    pub length_coeff_a: f64,
+    /// B of Eq. 4 [1/m].
+    pub length_coeff_b_per_m: f64,
+}
+
+impl Default for TireParams {
+    /// The 145 R 13 of Tables 1–2 with the Table 6 deflection constants.
+    fn default() -> Self {
+        TireParams {
+            free_radius_m: 0.2828,
+            contact_width_m: 0.093,
+            deflection_c1_m2_per_n: 4.47e-8,
+            deflection_c2_per_m: 1.16,
+            carcass_rigidity_pa: 0.0,
+            length_coeff_a: 0.9766,
+            length_coeff_b_per_m: 0.78,
+        }
+    }
+}
+
+/// Below this deflection Eq. 3 is replaced by a power law (the paper's data start near 20 mm).
+pub const LIGHT_LOAD_JOIN_DEFLECTION_M: f64 = 0.015;
+
+impl TireParams {
+    /// Radial deflection dR, the positive root of Eq. 2:
+    /// dR² − (C2·Fz/(pa+po))·dR − C1·Fz = 0.
+    pub fn deflection_m(&self, load_n: f64, inflation_pa: f64) -> Result<f64, ContactError> {
+        finite("Fz", load_n)?;
+        finite("pa", inflation_pa)?;
+        let stiffening_pa = inflation_pa + self.carcass_rigidity_pa;
+        if stiffening_pa <= 0.0 {
+            return Err(ContactError::NoInflation {
+                inflation_plus_carcass_pa: stiffening_pa,
+            });
+        }
+        let load = load_n.max(0.0);
+        let q = self.deflection_c2_per_m * load / (2.0 * stiffening_pa);
+        Ok(q + (q * q + self.deflection_c1_m2_per_n * load).sqrt())
+    }
+
+    /// k of Eq. 4–5.
+    fn length_factor(&self, deflection_m: f64) -> f64 {
+        self.length_coeff_a - self.length_coeff_b_per_m * deflection_m
+    }
+
+    /// Eq. 3: lc = 2·sqrt((k·R0)² − (R0 − dR)²), or None where it has no real root.
+    fn eq3_contact_length_m(&self, deflection_m: f64) -> Option<f64> {
+        let r0 = self.free_radius_m;
+        let k = self.length_factor(deflection_m);
+        let half_sq = (k * r0).powi(2) - (r0 - deflection_m).powi(2);
+        (half_sq > 0.0 && k > 0.0).then(|| 2.0 * half_sq.sqrt())
+    }
+
+    /// Contact length lc(dR): Eq. 3 at and above 15 mm; below, lc_join·(dR/15 mm)^n, with n
+    /// chosen so that slope and value meet Eq. 3 at the join (continuous, monotone, → 0).
+    pub fn contact_length_m(&self, deflection_m: f64) -> Result<f64, ContactError> {
+        finite("dR", deflection_m)?;
+        if deflection_m >= self.free_radius_m {
+            return Err(ContactError::DeflectionExceedsRadius {
+                deflection_m,
+                free_radius_m: self.free_radius_m,
+            });
+        }
+        let join = LIGHT_LOAD_JOIN_DEFLECTION_M;
+        let no_root = |d: f64| ContactError::NoContactLength {
+            deflection_m: d,
+            k: self.length_factor(d),
+        };
+        if deflection_m >= join {
+            return self
+                .eq3_contact_length_m(deflection_m)
+                .ok_or_else(|| no_root(deflection_m));
+        }
+        if deflection_m <= 0.0 {
+            return Ok(0.0);
+        }
+        let lc_join = self
+            .eq3_contact_length_m(join)
+            .ok_or_else(|| no_root(join))?;
+        Ok(lc_join * (deflection_m / join).powf(self.light_load_exponent(lc_join)))
+    }
+
+    /// n = dR·lc'/lc at the join, from d(lc²/4)/ddR = −2·B·R0·k·R0 + 2·(R0 − dR).
+    /// Bounded to [0.5, 2] so that an odd constant set still gives a monotone, finite law.
+    fn light_load_exponent(&self, lc_join: f64) -> f64 {
+        let r0 = self.free_radius_m;
+        let d = LIGHT_LOAD_JOIN_DEFLECTION_M;
+        let k = self.length_factor(d);
+        let d_half_sq = -2.0 * self.length_coeff_b_per_m * r0 * k * r0 + 2.0 * (r0 - d);
+        let half = lc_join / 2.0;
+        let exponent = d * d_half_sq / (2.0 * half) / half;
+        exponent.clamp(0.5, 2.0)
+    }
+}
+
+/// Everything about the contact that depends only on Fz and pa, not on the motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// Fz actually carried (≥ 0) [N].
+    pub load_n: f64,
+    /// dR [m].
+    pub deflection_m: f64,
+    /// h = R0 − dR, axle to road (Eq. 9) [m].
+    pub loaded_radius_m: f64,
+    /// lc from Eq. 3 (or its light-load continuation) [m].
+    pub geometric_length_m: f64,
+    /// Half-length of the loaded zone, a (a' ≥ a for the limited pressure) [m].
+    pub half_length_m: f64,
+    /// re = a / atan(a/h), free rolling radius [m].
+    pub free_rolling_radius_m: f64,
+    /// wc [m].
+    pub width_m: f64,
+    /// The pressure distribution over [−a, a].
+    pub pressure: PressureProfile,
+}
+
+impl Contact {
+    /// The contact for a load and pressure; Fz ≤ 0 is a wheel off the ground.
+    pub fn new(
+        tire: &TireParams,
+        shape: PressureShape,
+        load_n: f64,
+        inflation_pa: f64,
+    ) -> Result<Contact, ContactError> {
+        let deflection_m = tire.deflection_m(load_n, inflation_pa)?;
+        let geometric_length_m = tire.contact_length_m(deflection_m)?;
+        let loaded_radius_m = tire.free_radius_m - deflection_m;
+        let load_n = load_n.max(0.0);
+        if load_n == 0.0 || geometric_length_m == 0.0 {
+            return Ok(Contact::airborne(tire));
+        }
+        let pressure =
+            PressureProfile::new(shape, load_n, geometric_length_m, tire.contact_width_m);
+        let a = pressure.half_length_m;
+        Ok(Contact {
+            load_n,
+            deflection_m,
+            loaded_radius_m,
+            geometric_length_m,
+            half_length_m: a,
+            free_rolling_radius_m: free_rolling_radius(a, loaded_radius_m),
+            width_m: tire.contact_width_m,
+            pressure,
+        })
+    }
+
+    /// No contact: the wheel is in the air.
+    pub fn airborne(tire: &TireParams) -> Contact {
+        Contact {
+            load_n: 0.0,
+            deflection_m: 0.0,
+            loaded_radius_m: tire.free_radius_m,
+            geometric_length_m: 0.0,
+            half_length_m: 0.0,
+            free_rolling_radius_m: tire.free_radius_m,
+            width_m: tire.contact_width_m,
+            pressure: PressureProfile::none(),
+        }
+    }
+
+    pub fn is_loaded(&self) -> bool {
+        self.half_length_m > 0.0
+    }
+}
+
+/// re = a / atan(a/h): the radius at which a sticking tread carries no net force (model.md §4).
+pub fn free_rolling_radius(half_length_m: f64, loaded_radius_m: f64) -> f64 {
+    let r = half_length_m / loaded_radius_m;
+    if r < 1e-4 {
+        // Series of r/atan(r), to avoid 0/0.
+        loaded_radius_m * (1.0 + r * r / 3.0)
+    } else {
+        half_length_m / r.atan()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn light_load_length_is_continuous_and_monotone() {
+        let tire = TireParams::default();
+        let join = LIGHT_LOAD_JOIN_DEFLECTION_M;
+        let below = tire.contact_length_m(join * (1.0 - 1e-9)).unwrap();
+        let above = tire.contact_length_m(join).unwrap();
+        assert!((below - above).abs() < 1e-9);
+        let mut last = 0.0;
+        for i in 1..=300 {
+            let lc = tire.contact_length_m(i as f64 * 1e-4).unwrap();
+            assert!(lc > last, "lc must grow with dR");
+            last = lc;
+        }
+        assert_eq!(tire.contact_length_m(0.0).unwrap(), 0.0);
+    }
+
+    #[test]
+    fn geometry_errors_name_the_quantity() {
+        let tire = TireParams::default();
+        assert!(matches!(
+            tire.deflection_m(3000.0, 0.0),
+            Err(ContactError::NoInflation { .. })
+        ));
+        assert!(matches!(
+            tire.deflection_m(f64::NAN, 2e5),
+            Err(ContactError::NonFinite { quantity: "Fz", .. })
+        ));
+        assert!(matches!(
+            Contact::new(&tire, PressureShape::Parabolic, 1e6, 2e5),
+            Err(ContactError::DeflectionExceedsRadius { .. })
+        ));
+    }
+
+    #[test]
+    fn free_rolling_radius_lies_between_h_and_r0() {
+        let tire = TireParams::default();
+        let c = Contact::new(&tire, PressureShape::Parabolic, 3000.0, 2e5).unwrap();
+        assert!(c.free_rolling_radius_m > c.loaded_radius_m);
+        assert!(c.free_rolling_radius_m < tire.free_radius_m);
+        // The series branch agrees with the direct formula where both are accurate.
+        let direct = 1e-4 / (1e-4f64 / 0.25).atan();
+        assert!((free_rolling_radius(1e-4, 0.25) - direct).abs() < 1e-12);
+    }
+}

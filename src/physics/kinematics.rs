@@ -1,0 +1,111 @@
+//! Where a tread base point is, and how fast it moves, as the wheel turns (Eq. 6–8).
+//!
+//! Positions are written in a normalised coordinate ξ ∈ [−1, 1] that a base point crosses at
+//! the constant rate ω·re/a; ξ = +1 is the leading edge for forward rolling. For the rigid
+//! rotation ξ = φ/φa with x = h·tan φ, so V1 = dx/dt = ω·h/cos²φ = ω·(h² + x²)/h (Eq. 6).
+//! For the constant-speed brush x = a·ξ and V1 = ω·re.
+
+use super::geometry::Contact;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kinematics {
+    /// The paper's rigid rotation, V1(x) = ω·(h² + x²)/h.
+    RigidRotation,
+    /// The classic brush: V1 = ω·re everywhere.
+    ConstantSpeed,
+}
+
+impl Kinematics {
+    /// Base-point x at the `count + 1` equally spaced ξ nodes from +1 down to −1.
+    /// The rigid rotation uses tan(φ − δ) = (tan φ − tan δ)/(1 + tan φ·tan δ) to avoid a tan per node.
+    pub fn fill_nodes(self, contact: &Contact, nodes: &mut [f64]) {
+        let count = nodes.len() - 1;
+        let a = contact.half_length_m;
+        match self {
+            Kinematics::ConstantSpeed => {
+                for (k, x) in nodes.iter_mut().enumerate() {
+                    *x = a * (1.0 - 2.0 * k as f64 / count as f64);
+                }
+            }
+            Kinematics::RigidRotation => {
+                let h = contact.loaded_radius_m;
+                let phi_a = (a / h).atan();
+                let tan_step = (2.0 * phi_a / count as f64).tan();
+                let mut tan_phi = a / h;
+                for x in nodes.iter_mut() {
+                    *x = h * tan_phi;
+                    tan_phi = (tan_phi - tan_step) / (1.0 + tan_phi * tan_step);
+                }
+            }
+        }
+        // Exact edges, whatever the recurrence accumulated.
+        nodes[0] = a;
+        nodes[count] = -a;
+    }
+
+    /// V1(x) for a wheel spinning at ω ≥ 0 in the travel frame.
+    #[inline]
+    pub fn base_speed(self, contact: &Contact, omega_rad_per_s: f64, x_m: f64) -> f64 {
+        match self {
+            Kinematics::RigidRotation => {
+                let h = contact.loaded_radius_m;
+                omega_rad_per_s * (h * h + x_m * x_m) / h
+            }
+            Kinematics::ConstantSpeed => omega_rad_per_s * contact.free_rolling_radius_m,
+        }
+    }
+
+    /// ξ of a point x (inverse of the node map).
+    pub fn xi(self, contact: &Contact, x_m: f64) -> f64 {
+        let a = contact.half_length_m;
+        match self {
+            Kinematics::RigidRotation => {
+                let h = contact.loaded_radius_m;
+                (x_m / h).atan() / (a / h).atan()
+            }
+            Kinematics::ConstantSpeed => x_m / a,
+        }
+    }
+}
+
+/// dξ/dt = ω·re/a, the same for both kinematics (for the rigid rotation ω/φa = ω·re/a).
+#[inline]
+pub fn xi_rate(contact: &Contact, omega_rad_per_s: f64) -> f64 {
+    omega_rad_per_s * contact.free_rolling_radius_m / contact.half_length_m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::geometry::TireParams;
+    use crate::physics::pressure::PressureShape;
+
+    #[test]
+    fn rigid_nodes_follow_h_tan_phi_and_speed_matches_eq6() {
+        let c = Contact::new(
+            &TireParams::default(),
+            PressureShape::Parabolic,
+            3000.0,
+            2e5,
+        )
+        .unwrap();
+        let mut nodes = vec![0.0; 41];
+        Kinematics::RigidRotation.fill_nodes(&c, &mut nodes);
+        let h = c.loaded_radius_m;
+        let phi_a = (c.half_length_m / h).atan();
+        for (k, &x) in nodes.iter().enumerate() {
+            let phi = phi_a * (1.0 - 2.0 * k as f64 / 40.0);
+            assert!((x - h * phi.tan()).abs() < 1e-13);
+        }
+        // V1 = dx/dt with dξ/dt = ω·re/a, by finite difference.
+        let omega = 100.0;
+        let x = 0.03;
+        let xi = Kinematics::RigidRotation.xi(&c, x);
+        let d = 1e-7;
+        let x_of = |xi: f64| h * (xi * phi_a).tan();
+        let dx_dxi = (x_of(xi + d) - x_of(xi - d)) / (2.0 * d);
+        let v1 = dx_dxi * xi_rate(&c, omega);
+        let eq6 = Kinematics::RigidRotation.base_speed(&c, omega, x);
+        assert!((v1 - eq6).abs() < 1e-6 * eq6);
+    }
+}

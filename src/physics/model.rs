@@ -1,0 +1,619 @@
+//! The contact as a stateful model: parameters, a tread that evolves, a wheel, `advance`.
+
+use super::error::{finite, ContactError};
+use super::friction::FrictionParams;
+use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
+use super::kinematics::{xi_rate, Kinematics};
+use super::pressure::PressureShape;
+use super::tread::{Sweep, TreadElement, TreadLaw, TreadState};
+use super::wheel::{self, WheelMode, WheelParams};
+
+/// Every constant of the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelParams {
+    pub tire: TireParams,
+    /// Kx, longitudinal tread stiffness per unit contact area [N/m³].
+    pub tread_stiffness_n_per_m3: f64,
+    /// N, tread elements in the contact (fixed at construction).
+    pub element_count: usize,
+    pub kinematics: Kinematics,
+    pub pressure: PressureShape,
+    pub friction: FrictionParams,
+    pub wheel: WheelParams,
+}
+
+/// Default N: within 0.5 % of a 10× finer solution in the Table 6 case (see the README).
+pub const DEFAULT_ELEMENT_COUNT: usize = 60;
+/// Pressure limit of the limited shape when it is chosen without one [Pa].
+pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
+/// Longest substep: keeps Eq. 19's frozen coefficients and input ramps accurate [s].
+pub const MAX_SUBSTEP_S: f64 = 1e-4;
+/// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
+const SUBSTEPS_PER_RADIAN: f64 = 5.0;
+/// A contact crossed faster than this is taken as quasi-steady within the substep [s].
+const MIN_TRANSIT_S: f64 = 1e-6;
+
+impl Default for ModelParams {
+    /// The paper's Table 6 example on the 145 R 13, Kx from model.md §4.
+    fn default() -> Self {
+        ModelParams {
+            tire: TireParams::default(),
+            tread_stiffness_n_per_m3: 3.0e7,
+            element_count: DEFAULT_ELEMENT_COUNT,
+            kinematics: Kinematics::RigidRotation,
+            pressure: PressureShape::Parabolic,
+            friction: FrictionParams::default(),
+            wheel: WheelParams::default(),
+        }
+    }
+}
+
+fn positive(quantity: &'static str, value: f64) -> Result<(), ContactError> {
+    finite(quantity, value)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(ContactError::OutOfRange {
+            quantity,
+            value,
+            valid: "(0, inf)",
+        })
+    }
+}
+
+fn non_negative(quantity: &'static str, value: f64) -> Result<(), ContactError> {
+    finite(quantity, value)?;
+    if value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ContactError::OutOfRange {
+            quantity,
+            value,
+            valid: "[0, inf)",
+        })
+    }
+}
+
+impl ModelParams {
+    /// Checks that every constant means something and that the geometry exists (model.md §1).
+    pub fn validate(&self) -> Result<(), ContactError> {
+        let t = &self.tire;
+        positive("tire.R0", t.free_radius_m)?;
+        positive("tire.wc", t.contact_width_m)?;
+        positive("tire.C1", t.deflection_c1_m2_per_n)?;
+        non_negative("tire.C2", t.deflection_c2_per_m)?;
+        non_negative("tire.po", t.carcass_rigidity_pa)?;
+        positive("tire.A", t.length_coeff_a)?;
+        non_negative("tire.B", t.length_coeff_b_per_m)?;
+        positive("tread.Kx", self.tread_stiffness_n_per_m3)?;
+        if self.element_count < 4 {
+            return Err(ContactError::OutOfRange {
+                quantity: "tread.n",
+                value: self.element_count as f64,
+                valid: "[4, inf)",
+            });
+        }
+        if let PressureShape::Limited { limit_pa } = self.pressure {
+            positive("pressure.pLim", limit_pa)?;
+        }
+        let f = &self.friction;
+        non_negative("friction.mu0", f.static_coefficient)?;
+        non_negative("friction.muMin", f.minimum_coefficient)?;
+        non_negative("friction.muK", f.kinetic_coefficient)?;
+        non_negative("friction.beta", f.speed_decay_s_per_m)?;
+        positive("friction.vS", f.stribeck_speed_m_per_s)?;
+        non_negative("friction.scale", f.road_scale)?;
+        positive("wheel.J", self.wheel.inertia_kg_m2)?;
+        // Eq. 3 must hold at the join of the light-load law, or no load has a contact.
+        t.contact_length_m(LIGHT_LOAD_JOIN_DEFLECTION_M)?;
+        Ok(())
+    }
+
+    fn tread_law(&self) -> TreadLaw<'_> {
+        TreadLaw {
+            stiffness_n_per_m3: self.tread_stiffness_n_per_m3,
+            friction: &self.friction,
+        }
+    }
+}
+
+/// What the unit is driven with over a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Fz, vertical load; ≤ 0 is a wheel off the ground [N].
+    pub load_n: f64,
+    /// pa, inflation pressure [Pa].
+    pub inflation_pa: f64,
+    /// V, wheel-centre speed, ISO 8855 x [m/s].
+    pub speed_m_per_s: f64,
+    /// ω, wheel spin, > 0 rolling forward [rad/s].
+    pub wheel_speed_rad_per_s: f64,
+    /// Tb ≥ 0, brake torque magnitude [N·m].
+    pub brake_torque_nm: f64,
+}
+
+impl Inputs {
+    /// Table 6: Fz = 3000 N, pa = 2 bar, V = 40 m/s, braking at λ0 = 15 %.
+    pub fn table6(tire: &TireParams) -> Inputs {
+        let (load_n, inflation_pa, speed_m_per_s) = (3000.0, 2e5, 40.0);
+        let h = tire.free_radius_m - tire.deflection_m(load_n, inflation_pa).unwrap_or(0.0);
+        Inputs {
+            load_n,
+            inflation_pa,
+            speed_m_per_s,
+            wheel_speed_rad_per_s: (1.0 - 0.15) * speed_m_per_s / h,
+            brake_torque_nm: 0.0,
+        }
+    }
+
+    fn validate(&self) -> Result<(), ContactError> {
+        finite("Fz", self.load_n)?;
+        finite("pa", self.inflation_pa)?;
+        finite("V", self.speed_m_per_s)?;
+        finite("omega", self.wheel_speed_rad_per_s)?;
+        non_negative("Tb", self.brake_torque_nm)
+    }
+
+    fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
+        let l = |a: f64, b: f64| a + s * (b - a);
+        Inputs {
+            load_n: l(self.load_n, other.load_n),
+            inflation_pa: l(self.inflation_pa, other.inflation_pa),
+            speed_m_per_s: l(self.speed_m_per_s, other.speed_m_per_s),
+            wheel_speed_rad_per_s: l(self.wheel_speed_rad_per_s, other.wheel_speed_rad_per_s),
+            brake_torque_nm: l(self.brake_torque_nm, other.brake_torque_nm),
+        }
+    }
+}
+
+/// How the tread starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    Undeformed,
+    /// The steady state of the initial inputs.
+    Steady,
+}
+
+/// The scalar results, ISO 8855 signs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactReport {
+    /// Fx, road on tire; negative when braking [N].
+    pub longitudinal_force_n: f64,
+    /// |Fx|/Fz, 0 without contact.
+    pub friction_coefficient: f64,
+    /// (V − ω·re)/max(|V|, |ω·re|).
+    pub slip: f64,
+    /// The paper's centre slip (V − ω·h)/max(|V|, |ω·h|).
+    pub centre_slip: f64,
+    pub wheel_speed_rad_per_s: f64,
+    pub wheel_acceleration_rad_per_s2: f64,
+    pub deflection_m: f64,
+    pub contact_length_m: f64,
+    pub loaded_radius_m: f64,
+    pub free_rolling_radius_m: f64,
+    pub peak_pressure_pa: f64,
+    /// x of point C, where sliding starts; the trailing edge when nothing slides [m].
+    pub breakaway_x_m: f64,
+    /// Share of the contact length that sticks.
+    pub adhesion_fraction: f64,
+    pub max_sliding_speed_m_per_s: f64,
+    /// wc·∫τ·|Vs| dx [W].
+    pub friction_power_w: f64,
+}
+
+/// The distributions at one x of the contact, physical signs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ProfilePoint {
+    pub pressure_pa: f64,
+    /// V − V1(x) [m/s].
+    pub slip_speed_m_per_s: f64,
+    /// Vs, 0 where the tread sticks [m/s].
+    pub sliding_speed_m_per_s: f64,
+    /// μ(Vs) available there.
+    pub available_mu: f64,
+    /// τ [Pa].
+    pub stress_pa: f64,
+}
+
+/// Regularised slip: 0 when both speeds are below 1 mm/s.
+pub fn regularised_slip(speed: f64, rolling_speed: f64) -> f64 {
+    let scale = speed.abs().max(rolling_speed.abs());
+    if scale < 1e-3 {
+        0.0
+    } else {
+        (speed - rolling_speed) / scale
+    }
+}
+
+/// A braking contact that evolves in time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactModel {
+    params: ModelParams,
+    tread: TreadState,
+    /// +1 when the travel frame is the physical one, −1 when it is mirrored (ω < 0).
+    direction: f64,
+    /// The wheel spin in use: the state in integrated mode.
+    wheel_speed_rad_per_s: f64,
+    inputs: Inputs,
+    contact: Contact,
+}
+
+impl ContactModel {
+    pub fn new(params: ModelParams, initial: &Inputs, start: Start) -> Result<Self, ContactError> {
+        params.validate()?;
+        initial.validate()?;
+        let contact = Contact::new(
+            &params.tire,
+            params.pressure,
+            initial.load_n,
+            initial.inflation_pa,
+        )?;
+        let direction = match initial.wheel_speed_rad_per_s {
+            w if w != 0.0 => w.signum(),
+            _ if initial.speed_m_per_s != 0.0 => initial.speed_m_per_s.signum(),
+            _ => 1.0,
+        };
+        let mut model = ContactModel {
+            params,
+            tread: TreadState::new(params.element_count),
+            direction,
+            wheel_speed_rad_per_s: initial.wheel_speed_rad_per_s,
+            inputs: *initial,
+            contact,
+        };
+        model.tread.refresh_nodes(&contact, params.kinematics);
+        if start == Start::Steady {
+            model.settle();
+        }
+        Ok(model)
+    }
+
+    pub fn params(&self) -> &ModelParams {
+        &self.params
+    }
+
+    pub fn tread(&self) -> &TreadState {
+        &self.tread
+    }
+
+    pub fn contact(&self) -> &Contact {
+        &self.contact
+    }
+
+    /// Changes the friction law between steps (its parameters are tunable).
+    pub fn set_friction(&mut self, friction: FrictionParams) -> Result<(), ContactError> {
+        let candidate = ModelParams {
+            friction,
+            ..self.params
+        };
+        candidate.validate()?;
+        self.params = candidate;
+        Ok(())
+    }
+
+    /// Advances by `dt` with the inputs held.
+    pub fn advance(&mut self, dt: f64, inputs: &Inputs) -> Result<(), ContactError> {
+        self.advance_ramp(dt, inputs, inputs)
+    }
+
+    /// Advances by `dt` with the inputs varying linearly from `start` to `end`.
+    ///
+    /// Errors in the inputs or the geometry at either end leave the model unchanged. A
+    /// geometry that fails only inside a ramp stops the advance part-way; restore a clone.
+    pub fn advance_ramp(
+        &mut self,
+        dt: f64,
+        start: &Inputs,
+        end: &Inputs,
+    ) -> Result<(), ContactError> {
+        finite("dt", dt)?;
+        if dt <= 0.0 {
+            return Err(ContactError::OutOfRange {
+                quantity: "dt",
+                value: dt,
+                valid: "(0, inf)",
+            });
+        }
+        start.validate()?;
+        end.validate()?;
+        let p = self.params;
+        let contact_start = Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?;
+        if end != start {
+            Contact::new(&p.tire, p.pressure, end.load_n, end.inflation_pa)?;
+        }
+        let law = p.tread_law();
+        let mut elapsed = 0.0;
+        while elapsed < dt {
+            let (inputs, contact) = if end == start {
+                (*start, contact_start)
+            } else {
+                let now = start.lerp(end, elapsed / dt);
+                (
+                    now,
+                    Contact::new(&p.tire, p.pressure, now.load_n, now.inflation_pa)?,
+                )
+            };
+            let omega = match p.wheel.mode {
+                WheelMode::Prescribed => inputs.wheel_speed_rad_per_s,
+                WheelMode::Integrated => self.wheel_speed_rad_per_s,
+            };
+            self.orient(omega);
+            let remaining = dt - elapsed;
+            let max_substep = self.max_substep(&contact);
+            let slots_per_s = if contact.is_loaded() {
+                xi_rate(&contact, self.direction * omega) / self.tread.spacing()
+            } else {
+                0.0
+            };
+            let speed = self.direction * inputs.speed_m_per_s;
+            let substep;
+            let stress_integral = if !contact.is_loaded() {
+                self.tread.unload();
+                substep = remaining.min(max_substep);
+                0.0
+            } else if slots_per_s * self.tread.len() as f64 * MIN_TRANSIT_S > 1.0 {
+                // The tread crosses the contact within MIN_TRANSIT_S: it is steady already.
+                substep = remaining.min(max_substep);
+                self.tread.march_steady(
+                    &contact,
+                    p.kinematics,
+                    &law,
+                    speed,
+                    slots_per_s,
+                    max_substep,
+                );
+                self.tread.stress_integral(law.stiffness_n_per_m3)
+            } else {
+                let to_boundary = if slots_per_s > 0.0 {
+                    (1.0 - self.tread.phase()) / slots_per_s
+                } else {
+                    f64::INFINITY
+                };
+                let (dt_sub, phase_end) = if to_boundary <= remaining.min(max_substep) {
+                    (to_boundary, 1.0)
+                } else {
+                    let h = remaining.min(max_substep);
+                    (h, (self.tread.phase() + h * slots_per_s).min(1.0))
+                };
+                substep = dt_sub;
+                let mid = if end == start {
+                    inputs
+                } else {
+                    start.lerp(end, (elapsed + 0.5 * dt_sub) / dt)
+                };
+                let sweep = Sweep {
+                    dt: dt_sub,
+                    phase_end,
+                    speed_m_per_s: self.direction * mid.speed_m_per_s,
+                };
+                self.tread.sweep(&contact, p.kinematics, &law, sweep)
+            };
+            let force = -self.direction * contact.width_m * stress_integral;
+            self.wheel_speed_rad_per_s = match p.wheel.mode {
+                WheelMode::Prescribed => omega,
+                WheelMode::Integrated => wheel::spin(
+                    omega,
+                    -force * contact.loaded_radius_m,
+                    inputs.brake_torque_nm,
+                    p.wheel.inertia_kg_m2,
+                    substep,
+                ),
+            };
+            self.contact = contact;
+            elapsed += substep;
+        }
+        self.inputs = *end;
+        if p.wheel.mode == WheelMode::Prescribed {
+            self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
+        }
+        Ok(())
+    }
+
+    /// Picks the travel frame for this spin; a reversal mirrors the tread state.
+    fn orient(&mut self, omega: f64) {
+        if omega != 0.0 && omega.signum() != self.direction {
+            self.tread.mirror();
+            self.direction = omega.signum();
+        }
+    }
+
+    fn max_substep(&self, contact: &Contact) -> f64 {
+        let p = &self.params;
+        if p.wheel.mode == WheelMode::Prescribed || !contact.is_loaded() {
+            return MAX_SUBSTEP_S;
+        }
+        // Wheel inertia on the sticking tread's torsional spring Kx·wc·lc·h².
+        let h = contact.loaded_radius_m;
+        let stiffness =
+            p.tread_stiffness_n_per_m3 * contact.width_m * 2.0 * contact.half_length_m * h * h;
+        let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
+        MAX_SUBSTEP_S.min(1.0 / (SUBSTEPS_PER_RADIAN * natural))
+    }
+
+    /// Puts the tread in the steady state of the current inputs and spin.
+    fn settle(&mut self) {
+        let p = self.params;
+        let law = p.tread_law();
+        let contact = self.contact;
+        if !contact.is_loaded() {
+            self.tread.unload();
+            return;
+        }
+        let omega = self.direction * self.wheel_speed_rad_per_s;
+        let speed = self.direction * self.inputs.speed_m_per_s;
+        let slots_per_s = xi_rate(&contact, omega) / self.tread.spacing();
+        if slots_per_s > 0.0 {
+            let max_substep = self.max_substep(&contact);
+            self.tread.march_steady(
+                &contact,
+                p.kinematics,
+                &law,
+                speed,
+                slots_per_s,
+                max_substep,
+            );
+        } else {
+            self.tread.fill_locked(&contact, p.kinematics, &law, speed);
+        }
+    }
+
+    /// Fx now [N].
+    pub fn longitudinal_force_n(&self) -> f64 {
+        -self.direction
+            * self.contact.width_m
+            * self
+                .tread
+                .stress_integral(self.params.tread_stiffness_n_per_m3)
+    }
+
+    pub fn wheel_speed_rad_per_s(&self) -> f64 {
+        self.wheel_speed_rad_per_s
+    }
+
+    pub fn report(&self) -> ContactReport {
+        let c = &self.contact;
+        let kx = self.params.tread_stiffness_n_per_m3;
+        let fx = self.longitudinal_force_n();
+        let omega = self.wheel_speed_rad_per_s;
+        let v = self.inputs.speed_m_per_s;
+        let a = c.half_length_m;
+        let elements = self.tread.elements();
+        let mut stuck_length = 0.0;
+        let mut power = 0.0;
+        let mut max_slide: f64 = 0.0;
+        let mut first_sliding = None;
+        for (j, e) in elements.iter().enumerate() {
+            let width = self.tread.slot_width(j);
+            if e.is_sliding() {
+                first_sliding.get_or_insert(j);
+                power += (kx * e.deformation_m * e.sliding_velocity()).abs() * width;
+                max_slide = max_slide.max(e.sliding_speed_m_per_s);
+            } else {
+                stuck_length += width;
+            }
+        }
+        let breakaway_travel = match first_sliding {
+            Some(j) => self.tread.x_at_index(j as f64 + self.tread.phase() - 0.5),
+            None => -a,
+        };
+        ContactReport {
+            longitudinal_force_n: fx,
+            friction_coefficient: if c.load_n > 0.0 {
+                fx.abs() / c.load_n
+            } else {
+                0.0
+            },
+            slip: regularised_slip(v, omega * c.free_rolling_radius_m),
+            centre_slip: regularised_slip(v, omega * c.loaded_radius_m),
+            wheel_speed_rad_per_s: omega,
+            wheel_acceleration_rad_per_s2: wheel::angular_acceleration(
+                omega,
+                -fx * c.loaded_radius_m,
+                self.inputs.brake_torque_nm,
+                self.params.wheel.inertia_kg_m2,
+            ),
+            deflection_m: c.deflection_m,
+            contact_length_m: 2.0 * a,
+            loaded_radius_m: c.loaded_radius_m,
+            free_rolling_radius_m: c.free_rolling_radius_m,
+            peak_pressure_pa: c.pressure.peak_pa(),
+            breakaway_x_m: if a > 0.0 {
+                self.direction * breakaway_travel
+            } else {
+                0.0
+            },
+            adhesion_fraction: if a > 0.0 {
+                stuck_length / (2.0 * a)
+            } else {
+                0.0
+            },
+            max_sliding_speed_m_per_s: max_slide,
+            friction_power_w: c.width_m * power,
+        }
+    }
+
+    /// Linear interpolation of an element quantity at fractional index f, with given values
+    /// at the leading (f = 0) and trailing (f = N) edges.
+    fn interpolate(
+        &self,
+        f: f64,
+        lead: f64,
+        trail: f64,
+        get: impl Fn(&TreadElement) -> f64,
+    ) -> f64 {
+        let elements = self.tread.elements();
+        let n = elements.len();
+        let theta = self.tread.phase();
+        let (f0, v0, f1, v1) = if f < theta {
+            (0.0, lead, theta, get(&elements[0]))
+        } else if f >= (n - 1) as f64 + theta {
+            (
+                (n - 1) as f64 + theta,
+                get(&elements[n - 1]),
+                n as f64,
+                trail,
+            )
+        } else {
+            let j = ((f - theta).floor() as usize).min(n - 2);
+            (
+                j as f64 + theta,
+                get(&elements[j]),
+                (j + 1) as f64 + theta,
+                get(&elements[j + 1]),
+            )
+        };
+        if f1 > f0 {
+            v0 + (f - f0) / (f1 - f0) * (v1 - v0)
+        } else {
+            v0
+        }
+    }
+
+    /// The distributions at a physical x, interpolated between tread elements.
+    pub fn profile_at(&self, x_m: f64) -> ProfilePoint {
+        let c = &self.contact;
+        let a = c.half_length_m;
+        if a <= 0.0 || x_m.abs() > a {
+            return ProfilePoint::default();
+        }
+        let p = &self.params;
+        let s = self.direction;
+        let x_travel = s * x_m;
+        let omega_travel = s * self.wheel_speed_rad_per_s;
+        let slip_travel =
+            s * self.inputs.speed_m_per_s - p.kinematics.base_speed(c, omega_travel, x_travel);
+        // Fractional element index of this point: element j sits at f = j + θ, the edges at
+        // f = 0 and f = N.
+        let xi = p.kinematics.xi(c, x_travel);
+        let f = (1.0 - xi) / self.tread.spacing();
+        let kx = p.tread_stiffness_n_per_m3;
+        let stress = self.interpolate(f, 0.0, 0.0, |e| kx * e.deformation_m);
+        let trailing_slide = self
+            .tread
+            .elements()
+            .last()
+            .map_or(0.0, |e| e.sliding_velocity());
+        let slide = self.interpolate(f, 0.0, trailing_slide, |e| e.sliding_velocity());
+        ProfilePoint {
+            pressure_pa: c.pressure.at(x_m),
+            slip_speed_m_per_s: s * slip_travel,
+            sliding_speed_m_per_s: s * slide,
+            available_mu: p.friction.coefficient(slide),
+            stress_pa: s * stress,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table6_omega_gives_fifteen_percent_centre_slip() {
+        let p = ModelParams::default();
+        let inputs = Inputs::table6(&p.tire);
+        let m = ContactModel::new(p, &inputs, Start::Steady).unwrap();
+        assert!((m.report().centre_slip - 0.15).abs() < 1e-12);
+        assert!((m.report().deflection_m - 0.02318).abs() < 5e-5);
+    }
+}

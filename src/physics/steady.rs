@@ -1,0 +1,336 @@
+//! The steady distribution for constant inputs, by a march along the contact (§4–5).
+//!
+//! Independent of the transient tread: adhesion uses Eq. 13 in closed form, point C is
+//! found by root-finding on Kx·|s(x)| = μ0·p(x), and only the sliding zone is marched with
+//! Eq. 19's exact exponential update. Forces use the trapezoid rule split at C.
+
+use super::error::ContactError;
+use super::geometry::Contact;
+use super::kinematics::{xi_rate, Kinematics};
+use super::model::{Inputs, ModelParams};
+use super::tread::{TreadElement, TreadLaw};
+
+/// Totals over the contact, ISO 8855 signs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SteadyTotals {
+    pub longitudinal_force_n: f64,
+    pub friction_coefficient: f64,
+    /// x of point C; the trailing edge when nothing slides [m].
+    pub breakaway_x_m: f64,
+    pub adhesion_fraction: f64,
+    pub max_sliding_speed_m_per_s: f64,
+    pub friction_power_w: f64,
+}
+
+/// Distributions at the nodes, from the leading edge to the trailing edge, physical signs.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SteadySolution {
+    pub x_m: Vec<f64>,
+    pub pressure_pa: Vec<f64>,
+    pub slip_speed_m_per_s: Vec<f64>,
+    pub sliding_speed_m_per_s: Vec<f64>,
+    pub available_mu: Vec<f64>,
+    pub stress_pa: Vec<f64>,
+    pub totals: SteadyTotals,
+}
+
+impl SteadySolution {
+    /// Buffers for `intervals` intervals (intervals + 1 nodes), to be reused by [`solve_into`].
+    pub fn with_intervals(intervals: usize) -> Self {
+        let v = vec![0.0; intervals.max(2) + 1];
+        SteadySolution {
+            x_m: v.clone(),
+            pressure_pa: v.clone(),
+            slip_speed_m_per_s: v.clone(),
+            sliding_speed_m_per_s: v.clone(),
+            available_mu: v.clone(),
+            stress_pa: v,
+            totals: SteadyTotals::default(),
+        }
+    }
+
+    pub fn intervals(&self) -> usize {
+        self.x_m.len() - 1
+    }
+}
+
+/// Solves with `intervals` intervals along the contact.
+pub fn solve(
+    params: &ModelParams,
+    inputs: &Inputs,
+    intervals: usize,
+) -> Result<SteadySolution, ContactError> {
+    let mut out = SteadySolution::with_intervals(intervals);
+    solve_into(&mut out, params, inputs)?;
+    Ok(out)
+}
+
+/// Solves into existing buffers (no allocation).
+pub fn solve_into(
+    out: &mut SteadySolution,
+    params: &ModelParams,
+    inputs: &Inputs,
+) -> Result<(), ContactError> {
+    params.validate()?;
+    let contact = Contact::new(
+        &params.tire,
+        params.pressure,
+        inputs.load_n,
+        inputs.inflation_pa,
+    )?;
+    let omega = inputs.wheel_speed_rad_per_s;
+    let direction = match omega {
+        w if w != 0.0 => w.signum(),
+        _ if inputs.speed_m_per_s != 0.0 => inputs.speed_m_per_s.signum(),
+        _ => 1.0,
+    };
+    let march = March {
+        params,
+        contact,
+        omega: direction * omega,
+        speed: direction * inputs.speed_m_per_s,
+    };
+    let m = out.intervals();
+    out.totals = SteadyTotals::default();
+    if !contact.is_loaded() {
+        for v in [
+            &mut out.x_m,
+            &mut out.pressure_pa,
+            &mut out.slip_speed_m_per_s,
+            &mut out.sliding_speed_m_per_s,
+            &mut out.available_mu,
+            &mut out.stress_pa,
+        ] {
+            v.fill(0.0);
+        }
+        return Ok(());
+    }
+    params.kinematics.fill_nodes(&contact, &mut out.x_m);
+    for k in 0..=m {
+        let x = out.x_m[k];
+        out.pressure_pa[k] = contact.pressure.at(x);
+        out.slip_speed_m_per_s[k] =
+            march.speed - params.kinematics.base_speed(&contact, march.omega, x);
+    }
+    let breakaway = if march.omega > 0.0 {
+        march.rolling(out)
+    } else {
+        march.locked(out)
+    };
+    // Trapezoid rule, split at C where the stress has a kink.
+    let (x, tau, vs) = (&out.x_m, &out.stress_pa, &out.sliding_speed_m_per_s);
+    let mut force_integral = 0.0;
+    let mut power_integral = 0.0;
+    let mut stuck_length = 0.0;
+    for k in 1..=m {
+        let width = x[k - 1] - x[k];
+        let pieces: [(f64, f64, f64); 2] = match breakaway {
+            Some(Breakaway {
+                interval,
+                x_m,
+                stress_pa,
+            }) if interval == k => [
+                (x[k - 1] - x_m, tau[k - 1], stress_pa),
+                (x_m - x[k], stress_pa, tau[k]),
+            ],
+            _ => [(width, tau[k - 1], tau[k]), (0.0, 0.0, 0.0)],
+        };
+        force_integral += pieces
+            .iter()
+            .map(|(w, t0, t1)| 0.5 * w * (t0 + t1))
+            .sum::<f64>();
+        power_integral += 0.5 * width * ((tau[k - 1] * vs[k - 1]).abs() + (tau[k] * vs[k]).abs());
+        match breakaway {
+            Some(b) if b.interval == k => stuck_length += x[k - 1] - b.x_m,
+            _ if vs[k - 1] == 0.0 && vs[k] == 0.0 => stuck_length += width,
+            _ => {}
+        }
+    }
+    let a = contact.half_length_m;
+    let fx = -contact.width_m * force_integral;
+    let max_slide = vs.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
+    let breakaway_travel = match breakaway {
+        Some(b) => b.x_m,
+        None if max_slide > 0.0 => a,
+        None => -a,
+    };
+    out.totals = SteadyTotals {
+        longitudinal_force_n: direction * fx,
+        friction_coefficient: fx.abs() / contact.load_n,
+        breakaway_x_m: direction * breakaway_travel,
+        adhesion_fraction: stuck_length / (2.0 * a),
+        max_sliding_speed_m_per_s: max_slide,
+        friction_power_w: contact.width_m * power_integral,
+    };
+    // Back to physical signs.
+    if direction < 0.0 {
+        for v in [
+            &mut out.x_m,
+            &mut out.slip_speed_m_per_s,
+            &mut out.sliding_speed_m_per_s,
+            &mut out.stress_pa,
+        ] {
+            v.iter_mut().for_each(|e| *e = -*e);
+        }
+    }
+    Ok(())
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Breakaway {
+    /// C lies in (x[interval], x[interval − 1]].
+    interval: usize,
+    x_m: f64,
+    stress_pa: f64,
+}
+
+/// The travel frame (ω ≥ 0) quantities of one solve.
+struct March<'a> {
+    params: &'a ModelParams,
+    contact: Contact,
+    omega: f64,
+    speed: f64,
+}
+
+impl March<'_> {
+    fn law(&self) -> TreadLaw<'_> {
+        TreadLaw {
+            stiffness_n_per_m3: self.params.tread_stiffness_n_per_m3,
+            friction: &self.params.friction,
+        }
+    }
+
+    /// Eq. 13: s = V·t − (a − x), t the time since entry; and the margin g = Kx·|s| − μ0·p.
+    fn stuck(&self, xi: f64) -> (f64, f64, f64) {
+        let c = &self.contact;
+        let a = c.half_length_m;
+        let x = match self.params.kinematics {
+            Kinematics::RigidRotation => {
+                c.loaded_radius_m * (xi * (a / c.loaded_radius_m).atan()).tan()
+            }
+            Kinematics::ConstantSpeed => a * xi,
+        };
+        let t = (1.0 - xi) / xi_rate(c, self.omega);
+        let s = self.speed * t - (a - x);
+        let limit = self.params.friction.static_limit() * c.pressure.at(x);
+        (x, s, self.params.tread_stiffness_n_per_m3 * s.abs() - limit)
+    }
+
+    fn rolling(&self, out: &mut SteadySolution) -> Option<Breakaway> {
+        let m = out.intervals();
+        let kx = self.params.tread_stiffness_n_per_m3;
+        let law = self.law();
+        let dxi = 2.0 / m as f64;
+        let dt = dxi / xi_rate(&self.contact, self.omega);
+        let mut breakaway = None;
+        let mut element = TreadElement::default();
+        let mut previous_margin = 0.0;
+        for k in 0..=m {
+            let xi = 1.0 - k as f64 * dxi;
+            if breakaway.is_none() {
+                let (_, s, margin) = self.stuck(xi);
+                if k == 0 || margin <= 0.0 {
+                    out.stress_pa[k] = kx * s;
+                    out.sliding_speed_m_per_s[k] = 0.0;
+                    out.available_mu[k] = self.params.friction.static_limit();
+                    previous_margin = margin;
+                    continue;
+                }
+                // C is in this interval: find it, then slide from it to node k.
+                let xi_c = self.find_breakaway(xi + dxi, previous_margin, xi, margin);
+                let (x_c, s_c, _) = self.stuck(xi_c);
+                let stress_c = self.params.friction.static_limit()
+                    * self.contact.pressure.at(x_c)
+                    * s_c.signum();
+                element = TreadElement {
+                    deformation_m: stress_c / kx,
+                    sliding_speed_m_per_s: 0.0,
+                    slide_direction: s_c.signum(),
+                };
+                let dt_c = (xi_c - xi) / xi_rate(&self.contact, self.omega);
+                if dt_c > 0.0 {
+                    let slip = self.speed - (x_c - out.x_m[k]) / dt_c;
+                    element.step(slip, dt_c, out.pressure_pa[k], &law);
+                }
+                breakaway = Some(Breakaway {
+                    interval: k,
+                    x_m: x_c,
+                    stress_pa: stress_c,
+                });
+            } else {
+                let slip = self.speed - (out.x_m[k - 1] - out.x_m[k]) / dt;
+                element.step(slip, dt, out.pressure_pa[k], &law);
+            }
+            out.stress_pa[k] = kx * element.deformation_m;
+            out.sliding_speed_m_per_s[k] = element.sliding_velocity();
+            out.available_mu[k] = self
+                .params
+                .friction
+                .coefficient(element.sliding_speed_m_per_s);
+        }
+        breakaway
+    }
+
+    /// Regula falsi (Illinois) on the margin between ξ_lead (margin ≤ 0) and ξ_trail (> 0).
+    fn find_breakaway(
+        &self,
+        xi_lead: f64,
+        margin_lead: f64,
+        xi_trail: f64,
+        margin_trail: f64,
+    ) -> f64 {
+        let (mut lo, mut g_lo, mut hi, mut g_hi) = (xi_trail, margin_trail, xi_lead, margin_lead);
+        if g_hi >= 0.0 {
+            // Margin 0 at the leading edge itself: C is the edge if the margin grows from it.
+            let probe = xi_lead - 1e-9 * (xi_lead - xi_trail);
+            let (_, _, g) = self.stuck(probe);
+            if g > 0.0 {
+                return xi_lead;
+            }
+            hi = probe;
+            g_hi = g;
+        }
+        let mut side = 0;
+        for _ in 0..30 {
+            let mid = lo - g_lo * (hi - lo) / (g_hi - g_lo);
+            let (_, _, g) = self.stuck(mid);
+            if g > 0.0 {
+                lo = mid;
+                g_lo = g;
+                if side == 1 {
+                    g_hi *= 0.5;
+                }
+                side = 1;
+            } else {
+                hi = mid;
+                g_hi = g;
+                if side == -1 {
+                    g_lo *= 0.5;
+                }
+                side = -1;
+            }
+            if (hi - lo).abs() < 1e-13 {
+                break;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    /// ω = 0: nothing moves through the contact, everything slides at Vs = V.
+    fn locked(&self, out: &mut SteadySolution) -> Option<Breakaway> {
+        let f = &self.params.friction;
+        let direction = if self.speed > 0.0 {
+            1.0
+        } else if self.speed < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        for k in 0..out.x_m.len() {
+            out.sliding_speed_m_per_s[k] = self.speed;
+            out.available_mu[k] = f.coefficient(self.speed);
+            out.stress_pa[k] = direction * f.coefficient(self.speed) * out.pressure_pa[k];
+        }
+        None
+    }
+}

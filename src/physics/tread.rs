@@ -1,0 +1,353 @@
+//! Tread elements: material points of the tread that cross the contact, stick, slide and
+//! stick again (model.md §4, §5, §7).
+//!
+//! Everything here is written in the travel frame, where the wheel spins at ω ≥ 0 and the
+//! leading edge is ξ = +1; [`super::model`] mirrors the physical quantities into it.
+
+use super::friction::FrictionParams;
+use super::geometry::Contact;
+use super::kinematics::Kinematics;
+
+/// One element's state.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TreadElement {
+    /// e, tip displacement relative to the base, positive rearward [m]; τ = Kx·e.
+    pub deformation_m: f64,
+    /// |Vs| while sliding [m/s].
+    pub sliding_speed_m_per_s: f64,
+    /// 0 while stuck; while sliding, the sign of the deformation it slides with.
+    pub slide_direction: f64,
+}
+
+/// What an element needs to know about the tread and the road.
+#[derive(Debug, Clone, Copy)]
+pub struct TreadLaw<'a> {
+    /// Kx [N/m³].
+    pub stiffness_n_per_m3: f64,
+    pub friction: &'a FrictionParams,
+}
+
+impl TreadElement {
+    pub fn is_sliding(&self) -> bool {
+        self.slide_direction != 0.0
+    }
+
+    /// Signed sliding speed, in the direction of the deformation [m/s].
+    pub fn sliding_velocity(&self) -> f64 {
+        self.slide_direction * self.sliding_speed_m_per_s
+    }
+
+    /// One substep of `dt` with slip speed Vslip = V − V1 (averaged over it) and the pressure
+    /// at its end.
+    #[inline]
+    pub fn step(&mut self, slip_speed: f64, dt: f64, pressure_pa: f64, law: &TreadLaw) {
+        if self.slide_direction != 0.0 {
+            let drag = self.slide_direction * slip_speed;
+            if drag > 0.0 {
+                self.slide(drag, dt, pressure_pa, law);
+                return;
+            }
+            // Re-sticking (model.md §7): the ground no longer drags it along its
+            // deformation, so it sticks where it is and keeps that deformation.
+            self.slide_direction = 0.0;
+            self.sliding_speed_m_per_s = 0.0;
+        }
+        // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
+        let travel = slip_speed * dt;
+        let stuck = self.deformation_m + travel;
+        let limit = law.friction.static_limit() * pressure_pa / law.stiffness_n_per_m3;
+        if stuck.abs() <= limit {
+            self.deformation_m = stuck;
+            return;
+        }
+        let direction = stuck.signum();
+        if direction * slip_speed > 0.0 {
+            // Point C is crossed inside this substep: slide for the part past the limit.
+            let past_limit = ((stuck.abs() - limit) / travel.abs()).min(1.0);
+            self.slide_direction = direction;
+            self.sliding_speed_m_per_s = 0.0;
+            self.slide(direction * slip_speed, past_limit * dt, pressure_pa, law);
+        } else {
+            // The limit fell under a deformation that the ground is already undoing:
+            // the tip slips back to the limit and holds there.
+            self.deformation_m = direction * limit;
+        }
+    }
+
+    /// Sliding (Eq. 16, 19): β·p·dVs/dt = Kx·(Vslip − Vs), solved exactly with the
+    /// coefficients frozen over the substep, so it stays stable as p → 0.
+    #[inline]
+    fn slide(&mut self, drag: f64, dt: f64, pressure_pa: f64, law: &TreadLaw) {
+        let kx = law.stiffness_n_per_m3;
+        let u0 = self.sliding_speed_m_per_s;
+        let relaxation_s = law.friction.decay_slope_s_per_m(u0) * pressure_pa / kx;
+        let u = if relaxation_s > 0.0 {
+            drag + (u0 - drag) * (-dt / relaxation_s).exp()
+        } else {
+            drag
+        };
+        self.sliding_speed_m_per_s = u;
+        self.deformation_m = self.slide_direction * law.friction.coefficient(u) * pressure_pa / kx;
+    }
+}
+
+/// N elements spread evenly in ξ over the contact, in travel order (0 next to the leading
+/// edge). Element j sits at ξ = 1 − (j + θ)·2/N; when θ reaches 1 the last one leaves at the
+/// trailing edge and an undeformed one enters at the leading edge.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TreadState {
+    elements: Vec<TreadElement>,
+    /// θ ∈ [0, 1): how far the elements are between two entries.
+    phase: f64,
+    /// x at the N + 1 ξ nodes of the current contact.
+    nodes_m: Vec<f64>,
+    /// The contact and kinematics `nodes_m` were filled for.
+    nodes_for: Option<(Contact, Kinematics)>,
+}
+
+/// Where one substep takes the elements.
+#[derive(Debug, Clone, Copy)]
+pub struct Sweep {
+    pub dt: f64,
+    pub phase_end: f64,
+    /// Travel-frame wheel-centre speed V [m/s].
+    pub speed_m_per_s: f64,
+}
+
+impl TreadState {
+    pub fn new(element_count: usize) -> TreadState {
+        TreadState {
+            elements: vec![TreadElement::default(); element_count],
+            phase: 0.0,
+            nodes_m: vec![0.0; element_count + 1],
+            nodes_for: None,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.elements.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.elements.is_empty()
+    }
+
+    pub fn elements(&self) -> &[TreadElement] {
+        &self.elements
+    }
+
+    pub fn phase(&self) -> f64 {
+        self.phase
+    }
+
+    /// ξ spacing between neighbours.
+    pub fn spacing(&self) -> f64 {
+        2.0 / self.elements.len() as f64
+    }
+
+    /// Every element undeformed and stuck, as after lift-off.
+    pub fn unload(&mut self) {
+        self.elements.fill(TreadElement::default());
+    }
+
+    /// Re-expresses the state for the opposite travel direction: the same physical tread,
+    /// mirrored (order reversed, deformations negated, θ → 1 − θ).
+    pub fn mirror(&mut self) {
+        self.elements.reverse();
+        for e in &mut self.elements {
+            e.deformation_m = -e.deformation_m;
+            e.slide_direction = -e.slide_direction;
+        }
+        self.phase = if self.phase > 0.0 {
+            1.0 - self.phase
+        } else {
+            0.0
+        };
+    }
+
+    /// Recomputes the node positions when the contact or kinematics changed.
+    pub fn refresh_nodes(&mut self, contact: &Contact, kinematics: Kinematics) {
+        if self.nodes_for != Some((*contact, kinematics)) {
+            kinematics.fill_nodes(contact, &mut self.nodes_m);
+            self.nodes_for = Some((*contact, kinematics));
+        }
+    }
+
+    /// x at the N + 1 ξ nodes of the contact last passed to [`TreadState::refresh_nodes`].
+    pub fn nodes(&self) -> &[f64] {
+        &self.nodes_m
+    }
+
+    /// x at a fractional element index f ∈ [0, N] (f = j + θ for element j).
+    pub fn x_at_index(&self, f: f64) -> f64 {
+        let last = self.elements.len() - 1;
+        let k = (f.max(0.0).floor() as usize).min(last);
+        Self::position(&self.nodes_m, k, f - k as f64)
+    }
+
+    /// x of element j at phase θ; nodes are close enough for linear interpolation, and at
+    /// θ = 0 or 1 this is the node itself, so stuck deformations telescope exactly.
+    #[inline]
+    fn position(nodes: &[f64], j: usize, phase: f64) -> f64 {
+        nodes[j] + phase * (nodes[j + 1] - nodes[j])
+    }
+
+    /// Moves every element through one substep and returns ∫τ dx over the contact [N/m].
+    pub fn sweep(
+        &mut self,
+        contact: &Contact,
+        kinematics: Kinematics,
+        law: &TreadLaw,
+        sweep: Sweep,
+    ) -> f64 {
+        self.refresh_nodes(contact, kinematics);
+        let phase_start = self.phase;
+        let mut stress_integral = 0.0;
+        for (j, element) in self.elements.iter_mut().enumerate() {
+            let x_start = Self::position(&self.nodes_m, j, phase_start);
+            let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
+            let slip_speed = sweep.speed_m_per_s - (x_start - x_end) / sweep.dt;
+            element.step(slip_speed, sweep.dt, contact.pressure.at(x_end), law);
+            stress_integral += law.stiffness_n_per_m3
+                * element.deformation_m
+                * (self.nodes_m[j] - self.nodes_m[j + 1]);
+        }
+        if sweep.phase_end >= 1.0 {
+            let last = self.elements.len() - 1;
+            self.elements.copy_within(0..last, 1);
+            self.elements[0] = TreadElement::default();
+            self.phase = 0.0;
+        } else {
+            self.phase = sweep.phase_end;
+        }
+        stress_integral
+    }
+
+    /// Width in x of the slot element j is in: its quadrature weight.
+    pub fn slot_width(&self, j: usize) -> f64 {
+        self.nodes_m[j] - self.nodes_m[j + 1]
+    }
+
+    /// ∫τ dx with the same quadrature as [`TreadState::sweep`], without moving anything.
+    pub fn stress_integral(&self, kx: f64) -> f64 {
+        self.elements
+            .iter()
+            .enumerate()
+            .map(|(j, e)| kx * e.deformation_m * self.slot_width(j))
+            .sum()
+    }
+
+    /// Fills the contact with the steady state of these conditions: one element is marched
+    /// from the leading edge with the substeps [`TreadState::sweep`] would take, and element j
+    /// gets its state at node j. `slots_per_s` is the ξ rate in slots (> 0).
+    pub fn march_steady(
+        &mut self,
+        contact: &Contact,
+        kinematics: Kinematics,
+        law: &TreadLaw,
+        speed_m_per_s: f64,
+        slots_per_s: f64,
+        max_substep_s: f64,
+    ) {
+        self.refresh_nodes(contact, kinematics);
+        let slot_time = 1.0 / slots_per_s;
+        let mut element = TreadElement::default();
+        for j in 0..self.elements.len() {
+            self.elements[j] = element;
+            let mut phase = 0.0;
+            while phase < 1.0 {
+                let to_boundary = (1.0 - phase) * slot_time;
+                let (dt, phase_end) = if to_boundary <= max_substep_s {
+                    (to_boundary, 1.0)
+                } else {
+                    (max_substep_s, phase + max_substep_s * slots_per_s)
+                };
+                let x_start = Self::position(&self.nodes_m, j, phase);
+                let x_end = Self::position(&self.nodes_m, j, phase_end);
+                let slip_speed = speed_m_per_s - (x_start - x_end) / dt;
+                element.step(slip_speed, dt, contact.pressure.at(x_end), law);
+                phase = phase_end;
+            }
+        }
+        self.phase = 0.0;
+    }
+
+    /// Every element sliding at the full slip speed: the steady state of a locked wheel.
+    pub fn fill_locked(
+        &mut self,
+        contact: &Contact,
+        kinematics: Kinematics,
+        law: &TreadLaw,
+        speed_m_per_s: f64,
+    ) {
+        self.refresh_nodes(contact, kinematics);
+        let direction = if speed_m_per_s > 0.0 {
+            1.0
+        } else if speed_m_per_s < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        let mu = law.friction.coefficient(speed_m_per_s);
+        for j in 0..self.elements.len() {
+            let x = Self::position(&self.nodes_m, j, self.phase);
+            self.elements[j] = TreadElement {
+                deformation_m: direction * mu * contact.pressure.at(x) / law.stiffness_n_per_m3,
+                sliding_speed_m_per_s: speed_m_per_s.abs() * direction.abs(),
+                slide_direction: direction,
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn element_sticks_slides_and_resticks() {
+        let friction = FrictionParams::default();
+        let law = TreadLaw {
+            stiffness_n_per_m3: 3e7,
+            friction: &friction,
+        };
+        let mut e = TreadElement::default();
+        // 1 mm of slip under 1 bar sticks: limit is 1e5/3e7 = 3.3 mm.
+        e.step(1.0, 1e-3, 1e5, &law);
+        assert!(!e.is_sliding());
+        assert!((e.deformation_m - 1e-3).abs() < 1e-15);
+        // 5 mm more passes the limit: it slides with τ = μ(Vs)·p.
+        e.step(1.0, 5e-3, 1e5, &law);
+        assert!(e.is_sliding());
+        let mu = friction.coefficient(e.sliding_speed_m_per_s);
+        assert!((e.deformation_m * 3e7 - mu * 1e5).abs() < 1e-6);
+        // Slip reversed: it sticks and keeps its deformation.
+        let kept = e.deformation_m;
+        e.step(-0.5, 1e-4, 1e5, &law);
+        assert!(!e.is_sliding());
+        assert!((e.deformation_m - (kept - 0.5e-4)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn sliding_speed_follows_eq19_closed_form() {
+        // Constant p and Vslip: Vs(t) = Vslip·(1 − exp(−Kx·t/(β·p))).
+        let friction = FrictionParams::default();
+        let law = TreadLaw {
+            stiffness_n_per_m3: 3e7,
+            friction: &friction,
+        };
+        let p = 3e5;
+        let mut e = TreadElement {
+            deformation_m: p / 3e7,
+            sliding_speed_m_per_s: 0.0,
+            slide_direction: 1.0,
+        };
+        let dt = 1e-6;
+        for _ in 0..40 {
+            e.step(6.0, dt, p, &law);
+        }
+        let t = 40.0 * dt;
+        let expected = 6.0 * (1.0 - (-3e7 * t / (0.005 * p)).exp());
+        assert!((e.sliding_speed_m_per_s - expected).abs() < 1e-12);
+    }
+}
