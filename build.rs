@@ -1,1 +1,742 @@
-fn main() {}
+//! Reads `modelDescription/modelDescription.xml`, the single source of the FMU's interface,
+//! checks it against the FMI 2.0 rules that importers rely on, and generates the value
+//! references and variable tables (`$OUT_DIR/model_description.rs`) plus the packaged
+//! description with its content-derived GUID (`$OUT_DIR/modelDescription.xml`).
+//!
+//! `tests/description_checks.rs` includes this file to unit-test the checks.
+
+use serde::Deserialize;
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::fmt::Write as _;
+
+const SOURCE: &str = "modelDescription/modelDescription.xml";
+const GUID_PLACEHOLDER: &str = "@GUID@";
+
+#[allow(dead_code)]
+fn main() {
+    println!("cargo:rerun-if-changed={SOURCE}");
+    println!("cargo:rerun-if-changed=build.rs");
+    let xml = std::fs::read_to_string(SOURCE).unwrap_or_else(|e| fail(&[format!("{SOURCE}: {e}")]));
+    let description = match check_description(&xml) {
+        Ok(d) => d,
+        Err(errors) => fail(&errors),
+    };
+    let guid = guid_of(&xml);
+    let out = std::path::PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
+    std::fs::write(
+        out.join("model_description.rs"),
+        generate(&description, &guid),
+    )
+    .expect("write generated code");
+    std::fs::write(
+        out.join("modelDescription.xml"),
+        xml.replace(GUID_PLACEHOLDER, &guid),
+    )
+    .expect("write packaged description");
+}
+
+fn fail(errors: &[String]) -> ! {
+    eprintln!("\n{SOURCE} is not a valid FMI 2.0 co-simulation description:");
+    for e in errors {
+        eprintln!("  - {e}");
+    }
+    eprintln!();
+    std::process::exit(1)
+}
+
+/// The GUID is a digest of the description text, so any interface change changes it.
+pub fn guid_of(xml: &str) -> String {
+    use sha2::{Digest, Sha256};
+    let d = Sha256::digest(xml.as_bytes());
+    let h: String = d[..16].iter().map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    )
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    #[serde(rename = "@guid")]
+    pub guid: String,
+    #[serde(rename = "CoSimulation")]
+    pub co_simulation: Option<CoSimulation>,
+    #[serde(rename = "UnitDefinitions", default)]
+    pub unit_definitions: UnitDefinitions,
+    #[serde(rename = "TypeDefinitions", default)]
+    pub type_definitions: TypeDefinitions,
+    #[serde(rename = "LogCategories", default)]
+    pub log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
+    pub can_not_use_memory_management: Option<bool>,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<Unit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "DisplayUnit", default)]
+    pub display_units: Vec<Named>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Named {
+    #[serde(rename = "@name")]
+    pub name: String,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType", default)]
+    pub simple_types: Vec<SimpleType>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "Enumeration")]
+    pub enumeration: Option<EnumerationType>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct EnumerationType {
+    #[serde(rename = "Item", default)]
+    pub items: Vec<Item>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Item {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i32,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct LogCategories {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<Named>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime")]
+    pub start_time: Option<f64>,
+    #[serde(rename = "@stopTime")]
+    pub stop_time: Option<f64>,
+    #[serde(rename = "@stepSize")]
+    pub step_size: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<ScalarVariable>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@causality", default = "local")]
+    pub causality: String,
+    #[serde(rename = "@variability", default = "continuous")]
+    pub variability: String,
+    #[serde(rename = "@initial")]
+    pub initial: Option<String>,
+    #[serde(rename = "@description", default)]
+    pub description: String,
+    #[serde(rename = "Real")]
+    pub real: Option<TypeAttributes>,
+    #[serde(rename = "Integer")]
+    pub integer: Option<TypeAttributes>,
+    #[serde(rename = "Boolean")]
+    pub boolean: Option<TypeAttributes>,
+    #[serde(rename = "String")]
+    pub string: Option<TypeAttributes>,
+    #[serde(rename = "Enumeration")]
+    pub enumeration: Option<TypeAttributes>,
+}
+
+fn local() -> String {
+    "local".into()
+}
+fn continuous() -> String {
+    "continuous".into()
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct TypeAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@unit")]
+    pub unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    pub display_unit: Option<String>,
+    #[serde(rename = "@min")]
+    pub min: Option<String>,
+    #[serde(rename = "@max")]
+    pub max: Option<String>,
+    #[serde(rename = "@start")]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs", default)]
+    pub outputs: Unknowns,
+    #[serde(rename = "Derivatives", default)]
+    pub derivatives: Unknowns,
+    #[serde(rename = "InitialUnknowns", default)]
+    pub initial_unknowns: Unknowns,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct Unknowns {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Unknown {
+    #[serde(rename = "@index")]
+    pub index: usize,
+}
+
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl ScalarVariable {
+    pub fn base_type(&self) -> Result<(BaseType, &TypeAttributes), String> {
+        let all = [
+            (BaseType::Real, &self.real),
+            (BaseType::Integer, &self.integer),
+            (BaseType::Boolean, &self.boolean),
+            (BaseType::String, &self.string),
+            (BaseType::Enumeration, &self.enumeration),
+        ];
+        let present: Vec<_> = all
+            .iter()
+            .filter_map(|(t, a)| a.as_ref().map(|a| (*t, a)))
+            .collect();
+        match present.as_slice() {
+            [one] => Ok(*one),
+            _ => Err(format!(
+                "variable {:?} must have exactly one type element",
+                self.name
+            )),
+        }
+    }
+
+    /// The `initial` that applies, explicit or by the standard's default.
+    pub fn effective_initial(&self) -> Option<&str> {
+        if let Some(i) = &self.initial {
+            return Some(i);
+        }
+        match (self.causality.as_str(), self.variability.as_str()) {
+            ("parameter", _) => Some("exact"),
+            ("calculatedParameter", _) => Some("calculated"),
+            ("output" | "local", "constant") => Some("exact"),
+            ("output" | "local", _) => Some("calculated"),
+            _ => None,
+        }
+    }
+}
+
+/// The schema's order of the root's children.
+const ELEMENT_ORDER: [&str; 9] = [
+    "ModelExchange",
+    "CoSimulation",
+    "UnitDefinitions",
+    "TypeDefinitions",
+    "LogCategories",
+    "DefaultExperiment",
+    "VendorAnnotations",
+    "ModelVariables",
+    "ModelStructure",
+];
+
+fn check_element_order(xml: &str, errors: &mut Vec<String>) {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut depth = 0usize;
+    let mut last = 0usize;
+    let mut check = |name: &[u8], errors: &mut Vec<String>| {
+        let name = String::from_utf8_lossy(name).into_owned();
+        match ELEMENT_ORDER.iter().position(|n| *n == name) {
+            Some(pos) if pos < last => errors.push(format!(
+                "element <{name}> must come before <{}> (schema order)",
+                ELEMENT_ORDER[last]
+            )),
+            Some(pos) => last = pos,
+            None => errors.push(format!(
+                "unknown element <{name}> under <fmiModelDescription>"
+            )),
+        }
+    };
+    let check_attributes = |e: &quick_xml::events::BytesStart, errors: &mut Vec<String>| {
+        for attribute in e.attributes().flatten() {
+            if attribute.value.contains(&b'<') {
+                errors.push(format!(
+                    "attribute {}=\"{}\" contains an unescaped '<' (write &lt;): strict XML parsers reject it",
+                    String::from_utf8_lossy(attribute.key.as_ref()),
+                    String::from_utf8_lossy(&attribute.value)
+                ));
+            }
+        }
+    };
+    loop {
+        let event = reader.read_event();
+        if let Ok(Event::Start(e) | Event::Empty(e)) = &event {
+            check_attributes(e, errors);
+        }
+        match event {
+            Ok(Event::Start(e)) => {
+                if depth == 1 {
+                    check(e.name().as_ref(), errors);
+                }
+                depth += 1;
+            }
+            Ok(Event::Empty(e)) if depth == 1 => check(e.name().as_ref(), errors),
+            Ok(Event::End(_)) => depth = depth.saturating_sub(1),
+            Ok(Event::Eof) => break,
+            Err(e) => {
+                errors.push(format!("XML error: {e}"));
+                break;
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Legal causality × variability × initial combinations of FMI 2.0 (section 2.2.7).
+fn check_combination(v: &ScalarVariable) -> Result<(), String> {
+    let initial = v.initial.as_deref();
+    let ok_initial = |allowed: &[&str]| initial.is_none_or(|i| allowed.contains(&i));
+    let legal = match (v.causality.as_str(), v.variability.as_str()) {
+        ("parameter", "fixed" | "tunable") => ok_initial(&["exact"]),
+        ("calculatedParameter", "fixed" | "tunable") => ok_initial(&["calculated", "approx"]),
+        ("input", "discrete" | "continuous") => initial.is_none(),
+        ("output", "constant") | ("local", "constant") => ok_initial(&["exact"]),
+        ("output" | "local", "discrete" | "continuous") => {
+            ok_initial(&["calculated", "exact", "approx"])
+        }
+        ("local", "fixed" | "tunable") => ok_initial(&["calculated", "approx"]),
+        ("independent", "continuous") => initial.is_none(),
+        _ => false,
+    };
+    if !legal {
+        return Err(format!(
+            "variable {:?}: causality={:?} variability={:?} initial={:?} is not a legal FMI 2.0 combination",
+            v.name, v.causality, v.variability, initial
+        ));
+    }
+    Ok(())
+}
+
+/// Parses and checks a description; every problem found is reported, not just the first.
+pub fn check_description(xml: &str) -> Result<ModelDescription, Vec<String>> {
+    let mut errors = Vec::new();
+    check_element_order(xml, &mut errors);
+    let md: ModelDescription = quick_xml::de::from_str(xml)
+        .map_err(|e| vec![format!("cannot read the description: {e}")])?;
+    if md.fmi_version != "2.0" {
+        errors.push(format!(
+            "fmiVersion is {:?}, expected \"2.0\"",
+            md.fmi_version
+        ));
+    }
+    if md.guid != GUID_PLACEHOLDER {
+        errors.push(format!(
+            "guid must be {GUID_PLACEHOLDER:?}: it is derived from the content at build time"
+        ));
+    }
+    match &md.co_simulation {
+        None => errors.push("missing <CoSimulation>".into()),
+        Some(cs) if cs.can_not_use_memory_management != Some(true) => errors.push(
+            "CoSimulation must set canNotUseMemoryManagementFunctions=\"true\" (Rust allocates itself)".into(),
+        ),
+        _ => {}
+    }
+    let units: HashMap<&str, &Unit> = md
+        .unit_definitions
+        .units
+        .iter()
+        .map(|u| (u.name.as_str(), u))
+        .collect();
+    let types: HashMap<&str, &SimpleType> = md
+        .type_definitions
+        .simple_types
+        .iter()
+        .map(|t| (t.name.as_str(), t))
+        .collect();
+    let mut names = HashSet::new();
+    let mut references = HashSet::new();
+    for v in &md.model_variables.variables {
+        if !names.insert(v.name.as_str()) {
+            errors.push(format!("duplicate variable name {:?}", v.name));
+        }
+        if let Err(e) = check_combination(v) {
+            errors.push(e);
+        }
+        let (base, attrs) = match v.base_type() {
+            Ok(t) => t,
+            Err(e) => {
+                errors.push(e);
+                continue;
+            }
+        };
+        let kind = if base == BaseType::Enumeration {
+            BaseType::Integer
+        } else {
+            base
+        };
+        if !references.insert((kind, v.value_reference)) {
+            errors.push(format!(
+                "duplicate {kind:?} value reference {} ({:?})",
+                v.value_reference, v.name
+            ));
+        }
+        let needs_start =
+            v.causality == "input" || matches!(v.effective_initial(), Some("exact" | "approx"));
+        let forbids_start =
+            v.effective_initial() == Some("calculated") || v.causality == "independent";
+        if needs_start && attrs.start.is_none() {
+            errors.push(format!("variable {:?} needs a start value", v.name));
+        }
+        if forbids_start && attrs.start.is_some() {
+            errors.push(format!(
+                "variable {:?} must not have a start value (initial calculated)",
+                v.name
+            ));
+        }
+        if let Some(unit) = &attrs.unit {
+            match units.get(unit.as_str()) {
+                None => errors.push(format!(
+                    "variable {:?} uses undefined unit {unit:?}",
+                    v.name
+                )),
+                Some(u) => {
+                    if let Some(d) = &attrs.display_unit {
+                        if !u.display_units.iter().any(|x| &x.name == d) {
+                            errors.push(format!("variable {:?}: display unit {d:?} is not defined for unit {unit:?}", v.name));
+                        }
+                    }
+                }
+            }
+        } else if attrs.display_unit.is_some() {
+            errors.push(format!(
+                "variable {:?} has a displayUnit but no unit",
+                v.name
+            ));
+        }
+        if base == BaseType::Enumeration {
+            let declared = attrs.declared_type.as_deref().and_then(|t| types.get(t));
+            match declared.and_then(|t| t.enumeration.as_ref()) {
+                None => errors.push(format!(
+                    "enumeration {:?} needs a declaredType defined in TypeDefinitions",
+                    v.name
+                )),
+                Some(e) => {
+                    let start = attrs.start.as_deref().and_then(|s| s.parse::<i32>().ok());
+                    if let Some(s) = start {
+                        if !e.items.iter().any(|i| i.value == s) {
+                            errors.push(format!(
+                                "enumeration {:?}: start {s} is not an item value",
+                                v.name
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+        if matches!(base, BaseType::Real | BaseType::Integer) {
+            let num = |s: &Option<String>, what: &str, errors: &mut Vec<String>| {
+                s.as_deref().and_then(|s| match s.parse::<f64>() {
+                    Ok(x) => Some(x),
+                    Err(_) => {
+                        errors.push(format!(
+                            "variable {:?}: {what} {s:?} is not a number",
+                            v.name
+                        ));
+                        None
+                    }
+                })
+            };
+            let (min, max, start) = (
+                num(&attrs.min, "min", &mut errors),
+                num(&attrs.max, "max", &mut errors),
+                num(&attrs.start, "start", &mut errors),
+            );
+            if let (Some(lo), Some(hi)) = (min, max) {
+                if lo > hi {
+                    errors.push(format!("variable {:?}: min {lo} > max {hi}", v.name));
+                }
+            }
+            if let Some(s) = start {
+                if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
+                    errors.push(format!(
+                        "variable {:?}: start {s} is outside [min, max]",
+                        v.name
+                    ));
+                }
+            }
+        }
+        if v.causality == "independent" {
+            errors.push(format!("variable {:?}: do not declare an independent time variable (libcosim logs an error)", v.name));
+        }
+    }
+    check_structure(&md, &mut errors);
+    if errors.is_empty() {
+        Ok(md)
+    } else {
+        Err(errors)
+    }
+}
+
+fn check_structure(md: &ModelDescription, errors: &mut Vec<String>) {
+    let vars = &md.model_variables.variables;
+    let position_of = |u: &Unknown, list: &str, errors: &mut Vec<String>| {
+        if u.index == 0 || u.index > vars.len() {
+            errors.push(format!(
+                "ModelStructure/{list}: index {} is not a variable position 1..={}",
+                u.index,
+                vars.len()
+            ));
+            None
+        } else {
+            Some(u.index)
+        }
+    };
+    let expected_outputs: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == "output")
+        .map(|(i, _)| i + 1)
+        .collect();
+    let mut listed: Vec<usize> = Vec::new();
+    for u in &md.model_structure.outputs.unknowns {
+        if let Some(i) = position_of(u, "Outputs", errors) {
+            if vars[i - 1].causality != "output" {
+                errors.push(format!(
+                    "ModelStructure/Outputs lists {:?} (index {i}), which is not an output",
+                    vars[i - 1].name
+                ));
+            }
+            if listed.contains(&i) {
+                errors.push(format!("ModelStructure/Outputs lists index {i} twice"));
+            }
+            listed.push(i);
+        }
+    }
+    for i in &expected_outputs {
+        if !listed.contains(i) {
+            errors.push(format!(
+                "ModelStructure/Outputs misses output {:?} (index {i})",
+                vars[i - 1].name
+            ));
+        }
+    }
+    let expected_initial: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.causality == "output"
+                && matches!(v.effective_initial(), Some("approx" | "calculated"))
+        })
+        .map(|(i, _)| i + 1)
+        .collect();
+    let initial: Vec<usize> = md
+        .model_structure
+        .initial_unknowns
+        .unknowns
+        .iter()
+        .filter_map(|u| position_of(u, "InitialUnknowns", errors))
+        .collect();
+    if initial != expected_initial {
+        errors.push(format!(
+            "ModelStructure/InitialUnknowns must list, in index order, every output with initial approx or calculated: expected {expected_initial:?}, found {initial:?}"
+        ));
+    }
+}
+
+/// `tire.R0` → `TireR0`, `contact.x[3]` → (`ContactX`, Some(3)).
+pub fn rust_name(fmi_name: &str) -> (String, Option<usize>) {
+    let (base, index) = match fmi_name.find('[') {
+        Some(open) => (
+            &fmi_name[..open],
+            fmi_name[open + 1..fmi_name.len() - 1].parse().ok(),
+        ),
+        None => (fmi_name, None),
+    };
+    let mut out = String::new();
+    for part in base.split('.') {
+        let mut chars = part.chars();
+        if let Some(first) = chars.next() {
+            out.extend(first.to_uppercase());
+            out.extend(chars);
+        }
+    }
+    (out, index)
+}
+
+/// Rust source with the GUID, the variable enums and the per-variable metadata.
+pub fn generate(md: &ModelDescription, guid: &str) -> String {
+    let mut s = String::new();
+    let cs = md.co_simulation.as_ref().expect("checked");
+    let _ = writeln!(s, "// Generated by build.rs from {SOURCE}. Do not edit.");
+    let _ = writeln!(s, "pub const GUID: &str = {guid:?};");
+    let _ = writeln!(
+        s,
+        "pub const MODEL_IDENTIFIER: &str = {:?};",
+        cs.model_identifier
+    );
+    let categories: Vec<String> = md
+        .log_categories
+        .categories
+        .iter()
+        .map(|c| format!("{:?}", c.name))
+        .collect();
+    let _ = writeln!(
+        s,
+        "pub const LOG_CATEGORIES: &[&str] = &[{}];",
+        categories.join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "pub const DEFAULT_STEP_SIZE_S: f64 = {:?};",
+        md.default_experiment
+            .as_ref()
+            .and_then(|d| d.step_size)
+            .unwrap_or(1e-3)
+    );
+    let mut by_type: BTreeMap<&str, Vec<&ScalarVariable>> = BTreeMap::new();
+    for v in &md.model_variables.variables {
+        let (base, _) = v.base_type().expect("checked");
+        let group = match base {
+            BaseType::Real => "Real",
+            BaseType::Integer | BaseType::Enumeration => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        };
+        by_type.entry(group).or_default().push(v);
+    }
+    for group in ["Real", "Integer", "Boolean"] {
+        let vars = by_type.get(group).cloned().unwrap_or_default();
+        // Variants: scalars plain, arrays with a 0-based index.
+        let mut variants: Vec<(String, bool)> = Vec::new();
+        for v in &vars {
+            let (name, index) = rust_name(&v.name);
+            if !variants.iter().any(|(n, _)| *n == name) {
+                variants.push((name, index.is_some()));
+            }
+        }
+        let _ = writeln!(
+            s,
+            "\n#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum {group}Variable {{"
+        );
+        for (name, array) in &variants {
+            let _ = writeln!(s, "    {name}{},", if *array { "(usize)" } else { "" });
+        }
+        let _ = writeln!(s, "}}");
+        let _ = writeln!(s, "\n/// Every {group} variable, in description order.\npub static {}_VARIABLES: &[VariableInfo<{group}Variable>] = &[", group.to_uppercase());
+        for v in &vars {
+            let (base, attrs) = v.base_type().expect("checked");
+            let (name, index) = rust_name(&v.name);
+            let variant = match index {
+                Some(i) => format!("{group}Variable::{name}({})", i - 1),
+                None => format!("{group}Variable::{name}"),
+            };
+            let number = |x: &Option<String>| -> String {
+                match x.as_deref() {
+                    Some("true") => "Some(1.0)".into(),
+                    Some("false") => "Some(0.0)".into(),
+                    Some(t) => format!("Some({:?})", t.parse::<f64>().expect("checked")),
+                    None => "None".into(),
+                }
+            };
+            let (min, max) = if base == BaseType::Enumeration {
+                let t = md
+                    .type_definitions
+                    .simple_types
+                    .iter()
+                    .find(|t| Some(&t.name) == attrs.declared_type.as_ref())
+                    .and_then(|t| t.enumeration.as_ref())
+                    .expect("checked");
+                let lo = t.items.iter().map(|i| i.value).min().unwrap_or(0);
+                let hi = t.items.iter().map(|i| i.value).max().unwrap_or(0);
+                (
+                    format!("Some({:?})", lo as f64),
+                    format!("Some({:?})", hi as f64),
+                )
+            } else {
+                (number(&attrs.min), number(&attrs.max))
+            };
+            let _ = writeln!(
+                s,
+                "    VariableInfo {{ name: {:?}, value_reference: {}, variable: {variant}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {min}, max: {max}, unit: {:?} }},",
+                v.name,
+                v.value_reference,
+                capitalise(&v.causality),
+                capitalise(&v.variability),
+                number(&attrs.start),
+                attrs.unit.clone().unwrap_or_default(),
+            );
+        }
+        let _ = writeln!(s, "];");
+        let _ = writeln!(s, "\npub fn {}_variable(vr: u32) -> Option<&'static VariableInfo<{group}Variable>> {{\n    match vr {{", group.to_lowercase());
+        for (i, v) in vars.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "        {} => Some(&{}_VARIABLES[{i}]),",
+                v.value_reference,
+                group.to_uppercase()
+            );
+        }
+        let _ = writeln!(s, "        _ => None,\n    }}\n}}");
+    }
+    s
+}
+
+fn capitalise(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map(|f| f.to_uppercase().collect::<String>() + c.as_str())
+        .unwrap_or_default()
+}

@@ -4,4 +4,5 @@
 //! - [`physics`]: the model, safe Rust with no FMI knowledge.
 //! - `fmi`: the FMU around it; its `ffi` module is the only unsafe code.
 
+pub mod fmi;
 pub mod physics;

@@ -1,1 +1,100 @@
-fn main() {}
+//! `cargo xtask <task>`: the project's automation, in Rust (matklad's cargo-xtask style).
+
+mod fmu;
+mod python;
+mod steady;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+const USAGE: &str = "\
+usage: cargo xtask <task>
+
+tasks:
+  fmu              build target/fmu/BrakeContact.fmu (release)
+  demo [--quick]   build the FMU, set up .venv, run the ABS demo into out/
+  test             build the FMU, run cargo test and the pytest suite (what CI runs)
+  bench            criterion benchmarks of the physics and of the C ABI
+  steady [k=v ..]  print the steady solution for the Table 6 inputs as JSON
+";
+
+type Result<T = ()> = std::result::Result<T, String>;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => fmu::package().map(|p| println!("{}", p.display())),
+        Some("demo") => demo(&args[1..]),
+        Some("test") => test(),
+        Some("bench") => bench(),
+        Some("steady") => steady::print(&args[1..]),
+        _ => Err(USAGE.to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root (the parent of xtask/).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
+}
+
+pub fn run(cmd: &mut Command) -> Result {
+    let shown = format!("{cmd:?}");
+    let status = cmd
+        .status()
+        .map_err(|e| format!("cannot start {shown}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{shown} failed with {status}"))
+    }
+}
+
+fn cargo() -> Command {
+    let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    c.current_dir(root());
+    c
+}
+
+fn demo(args: &[String]) -> Result {
+    let fmu = fmu::package()?;
+    let python = python::venv()?;
+    let out = root().join("out");
+    let mut cmd = Command::new(python);
+    cmd.current_dir(root())
+        .arg("scripts/abs_demo.py")
+        .arg("--fmu")
+        .arg(&fmu)
+        .arg("--out")
+        .arg(&out);
+    cmd.args(args);
+    run(&mut cmd)
+}
+
+fn test() -> Result {
+    let fmu = fmu::package()?;
+    run(cargo()
+        .args(["test", "--workspace", "--release"])
+        .env("BRAKE_CONTACT_FMU", &fmu))?;
+    let python = python::venv()?;
+    run(Command::new(python)
+        .current_dir(root())
+        .args(["-m", "pytest", "-q", "tests/python"])
+        .env("BRAKE_CONTACT_FMU", &fmu))
+}
+
+fn bench() -> Result {
+    let fmu = fmu::package()?;
+    run(cargo()
+        .args(["bench", "--bench", "physics", "--bench", "c_abi"])
+        .env("BRAKE_CONTACT_FMU", &fmu))
+}

@@ -1,0 +1,495 @@
+//! One FMU instance in safe Rust: the state machine, the variables and the stepping.
+//! The FFI layer checks the call against [`super::state::allowed`] before it gets here.
+
+use std::path::PathBuf;
+
+use super::description::{
+    boolean_variable, integer_variable, real_variable, Causality, RealVariable, Variability,
+    VariableInfo, LOG_CATEGORIES,
+};
+use super::settings::Settings;
+use super::state::MachineState;
+use super::status::{Category, Failure, FmiResult, Status};
+use crate::physics::{ContactModel, ContactReport, ProfilePoint, Start};
+
+/// Number of sample points of each `contact.*` array.
+pub const PROFILE_POINTS: usize = 41;
+
+/// Where log messages go; the FFI layer implements it with the importer's callback.
+pub trait LogSink {
+    fn emit(&self, status: Status, category: Category, message: &str);
+}
+
+/// Which messages pass (fmi2Instantiate's loggingOn, fmi2SetDebugLogging).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LogFilter {
+    debug_logging: bool,
+    enabled: [bool; 5],
+}
+
+impl LogFilter {
+    fn passes(&self, category: Category) -> bool {
+        let index = Category::ALL
+            .iter()
+            .position(|c| *c == category)
+            .unwrap_or(0);
+        let selected = self.enabled[index] || self.enabled[4];
+        match category {
+            // Errors always reach the importer unless debug logging explicitly deselected them.
+            Category::StatusError | Category::StatusFatal | Category::StatusWarning => {
+                !self.debug_logging || selected
+            }
+            Category::Events | Category::All => self.debug_logging && selected,
+        }
+    }
+}
+
+/// The contact outputs of one communication point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Outputs {
+    report: ContactReport,
+    profile_x_m: [f64; PROFILE_POINTS],
+    profile: [ProfilePoint; PROFILE_POINTS],
+}
+
+impl Outputs {
+    fn of(model: &ContactModel) -> Outputs {
+        let a = model.contact().half_length_m;
+        let mut profile_x_m = [0.0; PROFILE_POINTS];
+        let mut profile = [ProfilePoint::default(); PROFILE_POINTS];
+        let last = (PROFILE_POINTS - 1) as f64;
+        for i in 0..PROFILE_POINTS {
+            // i = 0 is the +a edge: x = a·(1 − 2i/40).
+            let x = a * (1.0 - 2.0 * i as f64 / last);
+            profile_x_m[i] = x;
+            profile[i] = model.profile_at(x);
+        }
+        Outputs {
+            report: model.report(),
+            profile_x_m,
+            profile,
+        }
+    }
+
+    fn real(&self, v: RealVariable) -> Option<f64> {
+        use RealVariable::*;
+        let r = &self.report;
+        Some(match v {
+            Fx => r.longitudinal_force_n,
+            Mu => r.friction_coefficient,
+            Slip => r.slip,
+            Lambda0 => r.centre_slip,
+            OmegaWheel => r.wheel_speed_rad_per_s,
+            OmegaDot => r.wheel_acceleration_rad_per_s2,
+            DR => r.deflection_m,
+            Lc => r.contact_length_m,
+            H => r.loaded_radius_m,
+            Re => r.free_rolling_radius_m,
+            PMax => r.peak_pressure_pa,
+            XC => r.breakaway_x_m,
+            AdhesionFraction => r.adhesion_fraction,
+            VSlideMax => r.max_sliding_speed_m_per_s,
+            FrictionPower => r.friction_power_w,
+            ContactX(i) => self.profile_x_m[i],
+            ContactP(i) => self.profile[i].pressure_pa,
+            ContactVSlip(i) => self.profile[i].slip_speed_m_per_s,
+            ContactVSlide(i) => self.profile[i].sliding_speed_m_per_s,
+            ContactMu(i) => self.profile[i].available_mu,
+            ContactTau(i) => self.profile[i].stress_pa,
+            _ => return None,
+        })
+    }
+}
+
+pub struct Slave {
+    instance_name: String,
+    sink: Box<dyn LogSink>,
+    filter: LogFilter,
+    state: MachineState,
+    settings: Settings,
+    resource_dir: Option<PathBuf>,
+    time_s: f64,
+    stop_time_s: Option<f64>,
+    /// Built at ExitInitializationMode (or on demand for outputs during initialization).
+    model: Option<ContactModel>,
+    /// Outputs of the current communication point, computed when first asked for.
+    outputs: Option<Outputs>,
+}
+
+/// Relative tolerance on the communication point, for masters that compute it as t0 + n·h.
+const TIME_TOLERANCE: f64 = 1e-9;
+
+impl Slave {
+    pub fn new(
+        instance_name: String,
+        sink: Box<dyn LogSink>,
+        logging_on: bool,
+        resource_dir: Option<PathBuf>,
+    ) -> Slave {
+        Slave {
+            instance_name,
+            sink,
+            filter: LogFilter {
+                debug_logging: logging_on,
+                enabled: [true; 5],
+            },
+            state: MachineState::Instantiated,
+            settings: Settings::from_start_values(),
+            resource_dir,
+            time_s: 0.0,
+            stop_time_s: None,
+            model: None,
+            outputs: None,
+        }
+    }
+
+    pub fn state(&self) -> MachineState {
+        self.state
+    }
+
+    pub fn instance_name(&self) -> &str {
+        &self.instance_name
+    }
+
+    pub fn resource_dir(&self) -> Option<&PathBuf> {
+        self.resource_dir.as_ref()
+    }
+
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if self.filter.passes(category) {
+            self.sink.emit(status, category, message);
+        }
+    }
+
+    /// Logs a failure under its status's category.
+    pub fn report_failure(&self, failure: &Failure) {
+        self.log(
+            failure.status,
+            Category::for_status(failure.status),
+            &failure.message,
+        );
+    }
+
+    /// After a panic or an unrecoverable fault nothing but FreeInstance makes sense.
+    pub fn enter_fatal(&mut self) {
+        self.state = MachineState::Fatal;
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult {
+        let mut enabled = [categories.is_empty(); 5];
+        for name in categories {
+            match Category::from_name(name) {
+                Some(c) => enabled[Category::ALL.iter().position(|x| *x == c).unwrap_or(4)] = true,
+                None => {
+                    return Err(Failure::error(format!(
+                        "fmi2SetDebugLogging: unknown log category {name:?}; the categories are {LOG_CATEGORIES:?}"
+                    )))
+                }
+            }
+        }
+        self.filter = LogFilter {
+            debug_logging: logging_on,
+            enabled,
+        };
+        Ok(Status::Ok)
+    }
+
+    pub fn setup_experiment(&mut self, start_time_s: f64, stop_time_s: Option<f64>) -> FmiResult {
+        if !start_time_s.is_finite() {
+            return Err(Failure::error(format!(
+                "fmi2SetupExperiment: startTime = {start_time_s} is not finite"
+            )));
+        }
+        if let Some(stop) = stop_time_s {
+            if !(stop >= start_time_s) {
+                return Err(Failure::error(format!(
+                    "fmi2SetupExperiment: stopTime = {stop} must not be before startTime = {start_time_s}"
+                )));
+            }
+        }
+        self.time_s = start_time_s;
+        self.stop_time_s = stop_time_s;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.state = MachineState::InitializationMode;
+        self.log(Status::Ok, Category::Events, "entered initialization mode");
+        Ok(Status::Ok)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        let model = self.build_model("fmi2ExitInitializationMode")?;
+        self.model = Some(model);
+        self.outputs = None;
+        self.state = MachineState::StepComplete;
+        self.log(Status::Ok, Category::Events, "initialized; stepping");
+        Ok(Status::Ok)
+    }
+
+    fn build_model(&self, function: &str) -> FmiResult<ContactModel> {
+        let start = if self.settings.steady_start {
+            Start::Steady
+        } else {
+            Start::Undeformed
+        };
+        ContactModel::new(self.settings.model_params(), &self.settings.inputs, start).map_err(|e| {
+            Failure::error(format!(
+                "{function}: the parameters and initial inputs describe no contact: {e}"
+            ))
+        })
+    }
+
+    pub fn terminate(&mut self) -> FmiResult {
+        self.state = MachineState::Terminated;
+        self.log(Status::Ok, Category::Events, "terminated");
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> FmiResult {
+        self.state = MachineState::Instantiated;
+        self.settings = Settings::from_start_values();
+        self.time_s = 0.0;
+        self.stop_time_s = None;
+        self.model = None;
+        self.outputs = None;
+        self.log(Status::Ok, Category::Events, "reset to the start values");
+        Ok(Status::Ok)
+    }
+
+    /// The current outputs; during initialization they come from a model of the current values.
+    fn outputs(&mut self) -> FmiResult<&Outputs> {
+        if self.model.is_none() {
+            self.model = Some(self.build_model("fmi2GetReal")?);
+        }
+        let model = self.model.as_ref().expect("built above");
+        Ok(self.outputs.get_or_insert_with(|| Outputs::of(model)))
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let info = real_variable(*vr).ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?;
+            *value = match self.settings.clone().real_mut(info.variable) {
+                Some(slot) => *slot,
+                None => self
+                    .outputs()?
+                    .real(info.variable)
+                    .ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?,
+            };
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult {
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let info = integer_variable(*vr)
+                .ok_or_else(|| unknown("fmi2GetInteger", "Integer or Enumeration", *vr))?;
+            *value = *self
+                .settings
+                .clone()
+                .integer_mut(info.variable)
+                .expect("every Integer is a parameter");
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> FmiResult {
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let info =
+                boolean_variable(*vr).ok_or_else(|| unknown("fmi2GetBoolean", "Boolean", *vr))?;
+            *value = *self
+                .settings
+                .clone()
+                .boolean_mut(info.variable)
+                .expect("every Boolean is a parameter");
+        }
+        Ok(Status::Ok)
+    }
+
+    /// May this variable be set now (FMI 2.0 CS state table)?
+    fn check_settable<V>(&self, function: &str, info: &VariableInfo<V>) -> FmiResult<()> {
+        let allowed = match (info.causality, self.state) {
+            (Causality::Output, _) => false,
+            (Causality::Input, _) => true,
+            (
+                Causality::Parameter,
+                MachineState::Instantiated | MachineState::InitializationMode,
+            ) => true,
+            (Causality::Parameter, _) => info.variability == Variability::Tunable,
+            _ => false,
+        };
+        if allowed {
+            Ok(())
+        } else {
+            let why = match info.causality {
+                Causality::Output => "it is an output".to_string(),
+                _ => format!(
+                    "a {:?} {:?} cannot be set in state {:?}",
+                    info.variability, info.causality, self.state
+                ),
+            };
+            Err(Failure::error(format!(
+                "{function}: cannot set {:?}: {why}",
+                info.name
+            )))
+        }
+    }
+
+    fn check_value<V>(function: &str, info: &VariableInfo<V>, value: f64) -> FmiResult<()> {
+        if !value.is_finite() {
+            return Err(Failure::error(format!(
+                "{function}: {} = {value} rejected: not a finite number; valid range {} {}; the value stays {}",
+                info.name,
+                info.range_text(),
+                info.unit,
+                "unchanged"
+            )));
+        }
+        if !info.in_range(value) {
+            return Err(Failure::error(format!(
+                "{function}: {} = {value} rejected: outside the valid range {} {}; the value stays unchanged",
+                info.name,
+                info.range_text(),
+                info.unit
+            )));
+        }
+        Ok(())
+    }
+
+    /// Applies all values to a copy, checks it, then commits: a rejected call changes nothing.
+    fn commit(&mut self, function: &str, candidate: Settings) -> FmiResult {
+        candidate.check_combinations().map_err(|why| {
+            Failure::error(format!("{function}: rejected: {why}; nothing was changed"))
+        })?;
+        if let (Some(model), MachineState::StepComplete) = (self.model.as_mut(), self.state) {
+            if candidate.friction != self.settings.friction {
+                model
+                    .set_friction(candidate.model_params().friction)
+                    .map_err(|e| {
+                        Failure::error(format!("{function}: rejected: {e}; nothing was changed"))
+                    })?;
+            }
+        }
+        if candidate != self.settings {
+            self.settings = candidate;
+            if self.state != MachineState::StepComplete {
+                // Initial values changed: rebuild when outputs or the step need the model.
+                self.model = None;
+                self.outputs = None;
+            }
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        const F: &str = "fmi2SetReal";
+        let mut candidate = self.settings;
+        for (vr, value) in vrs.iter().zip(values) {
+            let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
+            self.check_settable(F, info)?;
+            Self::check_value(F, info, *value)?;
+            *candidate
+                .real_mut(info.variable)
+                .expect("settable variables have a slot") = *value;
+        }
+        self.commit(F, candidate)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        const F: &str = "fmi2SetInteger";
+        let mut candidate = self.settings;
+        for (vr, value) in vrs.iter().zip(values) {
+            let info =
+                integer_variable(*vr).ok_or_else(|| unknown(F, "Integer or Enumeration", *vr))?;
+            self.check_settable(F, info)?;
+            Self::check_value(F, info, *value as f64)?;
+            *candidate
+                .integer_mut(info.variable)
+                .expect("every Integer is a parameter") = *value;
+        }
+        self.commit(F, candidate)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
+        const F: &str = "fmi2SetBoolean";
+        let mut candidate = self.settings;
+        for (vr, value) in vrs.iter().zip(values) {
+            let info = boolean_variable(*vr).ok_or_else(|| unknown(F, "Boolean", *vr))?;
+            self.check_settable(F, info)?;
+            *candidate
+                .boolean_mut(info.variable)
+                .expect("every Boolean is a parameter") = *value;
+        }
+        self.commit(F, candidate)
+    }
+
+    pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> FmiResult {
+        const F: &str = "fmi2DoStep";
+        if !(step_s > 0.0) || !step_s.is_finite() {
+            return Err(Failure::error(format!(
+                "{F}: communicationStepSize = {step_s} must be > 0 and finite"
+            )));
+        }
+        let tolerance = TIME_TOLERANCE * self.time_s.abs().max(1.0) + 1e-6 * step_s;
+        if !((communication_point_s - self.time_s).abs() <= tolerance) {
+            return Err(Failure::error(format!(
+                "{F}: currentCommunicationPoint = {communication_point_s} s does not match the FMU time {} s",
+                self.time_s
+            )));
+        }
+        let end = communication_point_s + step_s;
+        if let Some(stop) = self.stop_time_s {
+            if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return Err(Failure::error(format!(
+                    "{F}: a step to {end} s goes past the defined stopTime {stop} s"
+                )));
+            }
+        }
+        let inputs = self.settings.inputs;
+        let model = self
+            .model
+            .as_mut()
+            .ok_or_else(|| Failure::error(format!("{F}: no model (not initialized)")))?;
+        if let Err(e) = model.advance(step_s, &inputs) {
+            self.state = MachineState::Error;
+            return Err(Failure::error(format!(
+                "{F}: step from {communication_point_s} s rejected: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the state stays at t = {} s",
+                inputs.load_n, inputs.inflation_pa, inputs.speed_m_per_s, inputs.wheel_speed_rad_per_s, inputs.brake_torque_nm, self.time_s
+            )));
+        }
+        self.time_s = end;
+        self.outputs = None;
+        Ok(Status::Ok)
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.time_s
+    }
+}
+
+fn unknown(function: &str, kind: &str, vr: u32) -> Failure {
+    Failure::error(format!(
+        "{function}: {vr} is not the value reference of a {kind} variable"
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_pass_unless_deselected() {
+        let quiet = LogFilter {
+            debug_logging: false,
+            enabled: [true; 5],
+        };
+        assert!(quiet.passes(Category::StatusError));
+        assert!(!quiet.passes(Category::Events));
+        let events_only = LogFilter {
+            debug_logging: true,
+            enabled: [true, false, false, false, false],
+        };
+        assert!(events_only.passes(Category::Events));
+        assert!(!events_only.passes(Category::StatusError));
+    }
+}

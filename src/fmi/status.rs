@@ -1,0 +1,91 @@
+//! Status codes, log categories and the error value the safe layer returns.
+
+use super::state::MachineState;
+
+/// fmi2Status, as this FMU produces it (never received from C).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+/// The log categories declared in the model description.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Events,
+    StatusWarning,
+    StatusError,
+    StatusFatal,
+    All,
+}
+
+impl Category {
+    pub const ALL: [Category; 5] = [
+        Category::Events,
+        Category::StatusWarning,
+        Category::StatusError,
+        Category::StatusFatal,
+        Category::All,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::Events => "logEvents",
+            Category::StatusWarning => "logStatusWarning",
+            Category::StatusError => "logStatusError",
+            Category::StatusFatal => "logStatusFatal",
+            Category::All => "logAll",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Category> {
+        Category::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    pub fn for_status(status: Status) -> Category {
+        match status {
+            Status::Ok => Category::Events,
+            Status::Warning | Status::Discard => Category::StatusWarning,
+            Status::Error => Category::StatusError,
+            Status::Fatal => Category::StatusFatal,
+        }
+    }
+}
+
+/// Why a call did not succeed, and with which status.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub status: Status,
+    pub message: String,
+}
+
+impl Failure {
+    pub fn error(message: impl Into<String>) -> Failure {
+        Failure {
+            status: Status::Error,
+            message: message.into(),
+        }
+    }
+
+    pub fn discard(message: impl Into<String>) -> Failure {
+        Failure {
+            status: Status::Discard,
+            message: message.into(),
+        }
+    }
+
+    pub fn illegal_call(function: &str, state: MachineState) -> Failure {
+        Failure::error(format!(
+            "{function}: illegal call sequence (not allowed in state {state:?})"
+        ))
+    }
+
+    pub fn unsupported(function: &str, why: &str) -> Failure {
+        Failure::error(format!("{function}: not supported by BrakeContact: {why}"))
+    }
+}
+
+pub type FmiResult<T = Status> = Result<T, Failure>;

@@ -1,0 +1,106 @@
+//! Builds the cdylib in release mode and zips it with its description into an .fmu.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use crate::{root, Result};
+
+const MODEL_IDENTIFIER: &str = "BrakeContact";
+
+/// Builds and packages; returns the path of target/fmu/BrakeContact.fmu.
+pub fn package() -> Result<PathBuf> {
+    let (library, out_dir) = build()?;
+    let description = out_dir.join("modelDescription.xml");
+    let target = root().join("target").join("fmu");
+    std::fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
+    let fmu = target.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let partial = target.join(format!("{MODEL_IDENTIFIER}.fmu.partial"));
+    write_zip(&partial, &description, &library)?;
+    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    eprintln!("xtask: packaged {}", fmu.display());
+    Ok(fmu)
+}
+
+/// `cargo build --release --lib`, reading the cdylib path and the build script's OUT_DIR
+/// from cargo's JSON messages.
+fn build() -> Result<(PathBuf, PathBuf)> {
+    let output = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .current_dir(root())
+        .args([
+            "build",
+            "--release",
+            "--lib",
+            "--package",
+            "brake-contact",
+            "--message-format=json-render-diagnostics",
+        ])
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !output.status.success() {
+        return Err("cargo build of the FMU library failed".into());
+    }
+    let mut library = None;
+    let mut out_dir = None;
+    for line in String::from_utf8_lossy(&output.stdout).lines() {
+        let Ok(msg) = serde_json::from_str::<serde_json::Value>(line) else {
+            continue;
+        };
+        let is_ours = msg["package_id"]
+            .as_str()
+            .is_some_and(|p| p.contains("brake-contact"));
+        match msg["reason"].as_str() {
+            Some("build-script-executed") if is_ours => {
+                out_dir = msg["out_dir"].as_str().map(PathBuf::from);
+            }
+            Some("compiler-artifact") if is_ours => {
+                if let Some(files) = msg["filenames"].as_array() {
+                    library = files
+                        .iter()
+                        .filter_map(|f| f.as_str())
+                        .find(|f| f.ends_with(".so"))
+                        .map(PathBuf::from)
+                        .or(library);
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok((
+        library.ok_or("cargo reported no cdylib")?,
+        out_dir.ok_or("cargo reported no build-script output directory")?,
+    ))
+}
+
+fn write_zip(path: &Path, description: &Path, library: &Path) -> Result {
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    let mut add = |name: &str, source: &Path| -> Result {
+        let bytes = std::fs::read(source).map_err(|e| format!("{}: {e}", source.display()))?;
+        zip.start_file(name, options).map_err(|e| e.to_string())?;
+        zip.write_all(&bytes).map_err(|e| e.to_string())
+    };
+    add("modelDescription.xml", description)?;
+    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library)?;
+    let resources = root().join("resources");
+    if resources.is_dir() {
+        let mut entries: Vec<_> = std::fs::read_dir(&resources)
+            .map_err(|e| e.to_string())?
+            .filter_map(|e| e.ok())
+            .map(|e| e.path())
+            .collect();
+        entries.sort();
+        for entry in entries.iter().filter(|p| p.is_file()) {
+            let name = entry
+                .file_name()
+                .and_then(|n| n.to_str())
+                .ok_or("non-UTF-8 resource name")?;
+            add(&format!("resources/{name}"), entry)?;
+        }
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(())
+}
