@@ -1,0 +1,535 @@
+//! The physics core against independent references: the paper's tables, closed forms,
+//! symmetry, and the steady march.
+
+use brake_contact::physics::*;
+
+fn table6() -> (ModelParams, Inputs) {
+    let p = ModelParams::default();
+    let i = Inputs::table6(&p.tire);
+    (p, i)
+}
+
+/// Rows of a paper table in data/: (pa [Pa], Fz [N], wc [m], lc [m], dR [m]).
+fn paper_table(file: &str) -> Vec<[f64; 5]> {
+    let path = format!("{}/data/{file}", env!("CARGO_MANIFEST_DIR"));
+    let mut reader = csv::Reader::from_path(&path).expect("paper data file");
+    reader
+        .records()
+        .map(|r| {
+            let r = r.expect("row");
+            let v: Vec<f64> = r
+                .iter()
+                .map(|x| x.trim().parse().expect("number"))
+                .collect();
+            [v[0] * 1e5, v[1], v[2] * 1e-3, v[3] * 1e-3, v[4] * 1e-3]
+        })
+        .collect()
+}
+
+#[test]
+fn table3_deflections_and_contact_lengths() {
+    let tire = TireParams {
+        free_radius_m: 0.292,
+        deflection_c1_m2_per_n: 0.0495e-6,
+        deflection_c2_per_m: 0.0119 * 100.0,
+        ..TireParams::default()
+    };
+    let rows = paper_table("table3_155R13.csv");
+    assert_eq!(rows.len(), 10);
+    for [pa, fz, _, lc, dr] in rows {
+        let d = tire.deflection_m(fz, pa).unwrap();
+        assert!(
+            (d / dr - 1.0).abs() < 0.015,
+            "dR {d} vs {dr} at {pa} Pa, {fz} N"
+        );
+        let l = tire.contact_length_m(d).unwrap();
+        assert!(
+            (l / lc - 1.0).abs() <= 0.05,
+            "lc {l} vs {lc} at {pa} Pa, {fz} N"
+        );
+    }
+}
+
+/// model.md §8: Fx = −μ0·Fz·(1 − (1 − θσ)³), θ = 2·Kx·wc·a²/(3·μ0·Fz), σ = (V − ω·re)/(ω·re).
+fn brush_closed_form(p: &ModelParams, c: &Contact, sigma: f64) -> f64 {
+    let mu0 = p.friction.static_coefficient;
+    let theta = 2.0 * p.tread_stiffness_n_per_m3 * c.width_m * c.half_length_m.powi(2)
+        / (3.0 * mu0 * c.load_n);
+    let ts = (theta * sigma).min(1.0);
+    -mu0 * c.load_n * (1.0 - (1.0 - ts).powi(3))
+}
+
+#[test]
+fn classic_brush_matches_closed_form_from_zero_slip_to_full_sliding() {
+    let (mut p, base) = table6();
+    p.kinematics = Kinematics::ConstantSpeed;
+    p.friction.speed_decay_s_per_m = 0.0;
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    for k in 0..=40 {
+        let sigma = 0.4 * k as f64 / 40.0;
+        let inputs = Inputs {
+            wheel_speed_rad_per_s: base.speed_m_per_s / ((1.0 + sigma) * c.free_rolling_radius_m),
+            ..base
+        };
+        let expected = brush_closed_form(&p, &c, sigma);
+        let tolerance = 0.005 * p.friction.static_coefficient * c.load_n;
+        let steady = steady::solve(&p, &inputs, p.element_count).unwrap();
+        assert!(
+            (steady.totals.longitudinal_force_n - expected).abs() < tolerance,
+            "steady σ={sigma}"
+        );
+        let mut m = ContactModel::new(p, &inputs, Start::Undeformed).unwrap();
+        for _ in 0..20 {
+            m.advance(1e-3, &inputs).unwrap();
+        }
+        let fx = m.report().longitudinal_force_n;
+        assert!(
+            (fx - expected).abs() < tolerance,
+            "transient σ={sigma}: {fx} vs {expected}"
+        );
+    }
+}
+
+#[test]
+fn locked_wheel_settles_to_sliding_friction() {
+    let (p, base) = table6();
+    let inputs = Inputs {
+        wheel_speed_rad_per_s: 0.0,
+        ..base
+    };
+    let mut m = ContactModel::new(p, &inputs, Start::Undeformed).unwrap();
+    for _ in 0..50 {
+        m.advance(1e-3, &inputs).unwrap();
+    }
+    let expected = -p.friction.coefficient(40.0) * 3000.0;
+    let fx = m.report().longitudinal_force_n;
+    assert!((fx / expected - 1.0).abs() < 0.005, "{fx} vs {expected}");
+    assert_eq!(m.report().adhesion_fraction, 0.0);
+}
+
+#[test]
+fn free_rolling_carries_no_force() {
+    let (p, base) = table6();
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let inputs = Inputs {
+        wheel_speed_rad_per_s: base.speed_m_per_s / c.free_rolling_radius_m,
+        ..base
+    };
+    let steady = steady::solve(&p, &inputs, p.element_count).unwrap();
+    assert!(steady.totals.longitudinal_force_n.abs() < 0.005 * 3000.0);
+    let mut m = ContactModel::new(p, &inputs, Start::Undeformed).unwrap();
+    for _ in 0..50 {
+        m.advance(1e-3, &inputs).unwrap();
+    }
+    let fx = m.report().longitudinal_force_n;
+    assert!(fx.abs() < 0.005 * 3000.0, "{fx}");
+    assert!(m.report().slip.abs() < 1e-12);
+}
+
+#[test]
+fn mirror_symmetry_is_exact() {
+    let (p, base) = table6();
+    let mirrored = |i: &Inputs| Inputs {
+        speed_m_per_s: -i.speed_m_per_s,
+        wheel_speed_rad_per_s: -i.wheel_speed_rad_per_s,
+        ..*i
+    };
+    for (start, wheel) in [
+        (Start::Steady, WheelMode::Prescribed),
+        (Start::Undeformed, WheelMode::Integrated),
+    ] {
+        let params = ModelParams {
+            wheel: WheelParams {
+                mode: wheel,
+                ..p.wheel
+            },
+            ..p
+        };
+        let mut a = ContactModel::new(params, &base, start).unwrap();
+        let mut b = ContactModel::new(params, &mirrored(&base), start).unwrap();
+        for step in 0..300 {
+            let t = step as f64 * 1e-3;
+            let inputs = Inputs {
+                load_n: 3000.0 + 500.0 * (20.0 * t).sin(),
+                wheel_speed_rad_per_s: base.wheel_speed_rad_per_s * (1.0 - 0.2 * (7.0 * t).sin()),
+                brake_torque_nm: 600.0 * (1.0 + (13.0 * t).sin()),
+                ..base
+            };
+            a.advance(1e-3, &inputs).unwrap();
+            b.advance(1e-3, &mirrored(&inputs)).unwrap();
+            let (ra, rb) = (a.report(), b.report());
+            assert_eq!(
+                ra.longitudinal_force_n, -rb.longitudinal_force_n,
+                "step {step}"
+            );
+            assert_eq!(ra.wheel_speed_rad_per_s, -rb.wheel_speed_rad_per_s);
+            assert_eq!(ra.breakaway_x_m, -rb.breakaway_x_m);
+            assert_eq!(ra.slip, -rb.slip);
+        }
+        let (pa, pb) = (a.profile_at(0.01), b.profile_at(-0.01));
+        assert_eq!(pa.stress_pa, -pb.stress_pa);
+    }
+    let s1 = steady::solve(&p, &base, 60).unwrap();
+    let s2 = steady::solve(&p, &mirrored(&base), 60).unwrap();
+    assert_eq!(
+        s1.totals.longitudinal_force_n,
+        -s2.totals.longitudinal_force_n
+    );
+}
+
+#[test]
+fn traction_gives_positive_force() {
+    let (p, base) = table6();
+    let inputs = Inputs {
+        wheel_speed_rad_per_s: 1.1 * base.speed_m_per_s / 0.267,
+        ..base
+    };
+    let s = steady::solve(&p, &inputs, 60).unwrap();
+    assert!(s.totals.longitudinal_force_n > 0.1 * 3000.0);
+    let mut m = ContactModel::new(p, &inputs, Start::Undeformed).unwrap();
+    for _ in 0..30 {
+        m.advance(1e-3, &inputs).unwrap();
+    }
+    let fx = m.report().longitudinal_force_n;
+    assert!(
+        (fx / s.totals.longitudinal_force_n - 1.0).abs() < 0.005,
+        "{fx}"
+    );
+}
+
+/// Relative error of the default resolution against a 10× finer one.
+fn resolution_error(p: &ModelParams, i: &Inputs, n: usize) -> f64 {
+    let fine = steady::solve(p, i, 10 * n)
+        .unwrap()
+        .totals
+        .longitudinal_force_n;
+    let coarse = steady::solve(p, i, n).unwrap().totals.longitudinal_force_n;
+    (coarse / fine - 1.0).abs()
+}
+
+#[test]
+fn steady_solver_converges_with_resolution() {
+    let (p, i) = table6();
+    assert!(resolution_error(&p, &i, p.element_count) < 0.005);
+    let errors: Vec<f64> = [10, 20, 40, 80]
+        .iter()
+        .map(|&n| resolution_error(&p, &i, n))
+        .collect();
+    for w in errors.windows(2) {
+        assert!(w[1] < w[0], "error must fall with N: {errors:?}");
+    }
+}
+
+#[test]
+fn transient_converges_to_the_steady_distribution() {
+    let (p, i) = table6();
+    let reference = steady::solve(&p, &i, 2000).unwrap();
+    let mut m = ContactModel::new(p, &i, Start::Undeformed).unwrap();
+    for _ in 0..40 {
+        m.advance(1e-3, &i).unwrap();
+    }
+    let fx = m.report().longitudinal_force_n;
+    assert!(
+        (fx / reference.totals.longitudinal_force_n - 1.0).abs() < 0.002,
+        "{fx}"
+    );
+    assert!((m.report().breakaway_x_m - reference.totals.breakaway_x_m).abs() < 2.0 * 0.156 / 60.0);
+    // Stress along the contact, away from the kink at C, within 1 % of the peak stress.
+    let peak = reference
+        .stress_pa
+        .iter()
+        .fold(0.0f64, |a, t| a.max(t.abs()));
+    for (k, (&x, &tau)) in reference
+        .x_m
+        .iter()
+        .zip(&reference.stress_pa)
+        .enumerate()
+        .step_by(50)
+    {
+        if (x - reference.totals.breakaway_x_m).abs() < 0.01 {
+            continue;
+        }
+        let got = m.profile_at(x).stress_pa;
+        assert!(
+            (got - tau).abs() < 0.01 * peak,
+            "node {k} x={x}: {got} vs {tau}"
+        );
+    }
+}
+
+#[test]
+fn relaxation_follows_the_tread_transit() {
+    let (p, base) = table6();
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let free = Inputs {
+        wheel_speed_rad_per_s: base.speed_m_per_s / c.free_rolling_radius_m,
+        ..base
+    };
+    let braking = Inputs {
+        wheel_speed_rad_per_s: 0.95 * base.speed_m_per_s / c.loaded_radius_m,
+        ..base
+    };
+    let target = steady::solve(&p, &braking, 600)
+        .unwrap()
+        .totals
+        .longitudinal_force_n;
+    let mut m = ContactModel::new(p, &free, Start::Steady).unwrap();
+    let lc = 2.0 * c.half_length_m;
+    let travel_time =
+        |fraction: f64| fraction * lc / (braking.wheel_speed_rad_per_s * c.free_rolling_radius_m);
+    m.advance(travel_time(0.1), &braking).unwrap();
+    let early = m.report().longitudinal_force_n;
+    assert!(
+        (early / target - 1.0).abs() > 0.10,
+        "at 0.1 lc: {early} vs {target}"
+    );
+    m.advance(travel_time(1.1), &braking).unwrap();
+    let late = m.report().longitudinal_force_n;
+    assert!(
+        (late / target - 1.0).abs() < 0.01,
+        "at 1.2 lc: {late} vs {target}"
+    );
+}
+
+#[test]
+fn standstill_holds_its_force() {
+    let (p, base) = table6();
+    let rolling = Inputs {
+        speed_m_per_s: 2.0,
+        wheel_speed_rad_per_s: 0.9 * 2.0 / 0.2596,
+        ..base
+    };
+    let mut m = ContactModel::new(p, &rolling, Start::Steady).unwrap();
+    let stopped = Inputs {
+        speed_m_per_s: 0.0,
+        wheel_speed_rad_per_s: 0.0,
+        ..base
+    };
+    m.advance(1e-3, &stopped).unwrap();
+    let held = m.report().longitudinal_force_n;
+    assert!(held < -100.0, "a braked stop keeps a braking force: {held}");
+    for _ in 0..1000 {
+        m.advance(1e-2, &stopped).unwrap();
+    }
+    let after = m.report().longitudinal_force_n;
+    assert!(after.is_finite());
+    assert!((after / held - 1.0).abs() < 1e-9, "{held} → {after}");
+}
+
+/// The steady slip a constant brake torque settles at, from the steady solver (bisection on ω
+/// below the peak).
+fn steady_spin_for_torque(p: &ModelParams, base: &Inputs, torque: f64) -> f64 {
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let free = base.speed_m_per_s / c.free_rolling_radius_m;
+    let at = |omega: f64| {
+        let i = Inputs {
+            wheel_speed_rad_per_s: omega,
+            ..*base
+        };
+        -steady::solve(p, &i, 600)
+            .unwrap()
+            .totals
+            .longitudinal_force_n
+            * c.loaded_radius_m
+    };
+    let (mut lo, mut hi) = (0.7 * free, free); // torque(lo) > torque > torque(hi)
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if at(mid) > torque {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// ω over 3 s from a 1 % perturbed steady spin; returns (tail min, tail max, tail mean).
+fn spin_history(p: &ModelParams, inputs: &Inputs, start_spin: f64, dt: f64) -> (f64, f64, f64) {
+    let start = Inputs {
+        wheel_speed_rad_per_s: start_spin,
+        ..*inputs
+    };
+    let mut m = ContactModel::new(*p, &start, Start::Steady).unwrap();
+    let steps = (3.0 / dt) as usize;
+    let mut tail = Vec::new();
+    for s in 0..steps {
+        m.advance(dt, inputs).unwrap();
+        let w = m.wheel_speed_rad_per_s();
+        assert!(w.is_finite() && w > 0.0, "dt={dt}: ω = {w}");
+        if s >= steps * 2 / 3 {
+            tail.push(w);
+        }
+    }
+    let (lo, hi) = tail
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &w| (l.min(w), h.max(w)));
+    (lo, hi, tail.iter().sum::<f64>() / tail.len() as f64)
+}
+
+#[test]
+fn integrated_wheel_is_stable_for_long_steps_at_every_speed() {
+    let (mut p, base) = table6();
+    p.wheel.mode = WheelMode::Integrated;
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    for v in [0.5, 5.0, 30.0] {
+        let free = v / c.free_rolling_radius_m;
+        // Lock threshold: the peak of the steady torque over slip.
+        let peak = (0..60)
+            .map(|k| {
+                let i = Inputs {
+                    speed_m_per_s: v,
+                    wheel_speed_rad_per_s: free * (1.0 - 0.005 * k as f64),
+                    ..base
+                };
+                -steady::solve(&p, &i, 120)
+                    .unwrap()
+                    .totals
+                    .longitudinal_force_n
+                    * c.loaded_radius_m
+            })
+            .fold(0.0f64, f64::max);
+        let torque = 0.9 * peak;
+        let inputs = Inputs {
+            speed_m_per_s: v,
+            brake_torque_nm: torque,
+            ..base
+        };
+        let expected = steady_spin_for_torque(&p, &inputs, torque);
+        let runs: Vec<_> = [1e-3, 5e-3, 10e-3]
+            .iter()
+            .map(|&dt| spin_history(&p, &inputs, 1.01 * expected, dt))
+            .collect();
+        for (dt, &(lo, hi, mean)) in [1e-3, 5e-3, 10e-3].iter().zip(&runs) {
+            // The spin settles where the steady solver puts it, whatever the step.
+            assert!(
+                (mean - expected).abs() < 0.01 * free,
+                "V={v} dt={dt}: ω {mean} vs steady {expected}"
+            );
+            if v >= 5.0 {
+                assert!(
+                    hi - lo < 0.01 * free,
+                    "V={v} dt={dt}: residual oscillation {}",
+                    hi - lo
+                );
+            } else {
+                // At 0.5 m/s the tread-on-wheel torsional mode has almost no damping in this
+                // model (see the README): it neither grows nor depends on the step.
+                assert!(
+                    hi - lo < 0.05 * free,
+                    "V={v} dt={dt}: oscillation grew to {}",
+                    hi - lo
+                );
+                assert!(
+                    ((hi - lo) - (runs[0].1 - runs[0].0)).abs() < 0.01 * free,
+                    "V={v}: step-dependent"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn lift_off_unloads_and_landing_works() {
+    let (mut p, base) = table6();
+    p.wheel.mode = WheelMode::Integrated;
+    let mut m = ContactModel::new(p, &base, Start::Steady).unwrap();
+    let airborne = Inputs {
+        load_n: -10.0,
+        brake_torque_nm: 50.0,
+        ..base
+    };
+    let spin = m.wheel_speed_rad_per_s();
+    m.advance(0.1, &airborne).unwrap();
+    let r = m.report();
+    assert_eq!(r.longitudinal_force_n, 0.0);
+    assert_eq!(r.friction_coefficient, 0.0);
+    // Free spin under the brake alone: ω falls by Tb·t/J.
+    assert!((m.wheel_speed_rad_per_s() - (spin - 50.0 * 0.1)).abs() < 1e-9);
+    m.advance(
+        0.05,
+        &Inputs {
+            brake_torque_nm: 0.0,
+            ..base
+        },
+    )
+    .unwrap();
+    assert!(m.report().longitudinal_force_n.is_finite());
+    assert!(m.report().contact_length_m > 0.1);
+}
+
+#[test]
+fn light_loads_stay_finite_down_to_zero() {
+    let (p, base) = table6();
+    for fz in [1e-9, 1e-3, 1.0, 50.0, 300.0, 700.0, 1200.0] {
+        let i = Inputs { load_n: fz, ..base };
+        let mut m = ContactModel::new(p, &i, Start::Undeformed).unwrap();
+        m.advance(1e-3, &i).unwrap();
+        let r = m.report();
+        assert!(r.longitudinal_force_n.is_finite() && r.peak_pressure_pa.is_finite());
+        assert!(r.longitudinal_force_n.abs() <= p.friction.max_coefficient() * fz * (1.0 + 1e-9));
+    }
+}
+
+#[test]
+fn limited_pressure_lengthens_the_contact() {
+    let (mut p, i) = table6();
+    p.pressure = PressureShape::Limited { limit_pa: 2.5e5 };
+    let m = ContactModel::new(p, &i, Start::Steady).unwrap();
+    let r = m.report();
+    assert_eq!(r.peak_pressure_pa, 2.5e5);
+    assert!(r.contact_length_m > 0.156);
+    // The flat top carries the load: the transient's quadrature still sums to Fz.
+    let locked = Inputs {
+        wheel_speed_rad_per_s: 0.0,
+        ..i
+    };
+    let mut m = ContactModel::new(p, &locked, Start::Steady).unwrap();
+    m.advance(1e-3, &locked).unwrap();
+    let fx = m.report().longitudinal_force_n;
+    assert!(
+        (fx / (-p.friction.coefficient(40.0) * 3000.0) - 1.0).abs() < 0.005,
+        "{fx}"
+    );
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+        #[test]
+        fn outputs_are_finite_and_bounded(
+            load in -500.0f64..9000.0,
+            inflation in 0.5e5f64..4e5,
+            speed in -100.0f64..100.0,
+            spin in -1000.0f64..1000.0,
+            brake in 0.0f64..3000.0,
+            exponential in any::<bool>(),
+            integrated in any::<bool>(),
+            constant_speed in any::<bool>(),
+            dt in prop::sample::select(vec![1e-6, 1e-4, 1e-3, 1e-2]),
+        ) {
+            let mut p = ModelParams::default();
+            if exponential { p.friction.law = FrictionLaw::Exponential; }
+            if integrated { p.wheel.mode = WheelMode::Integrated; }
+            if constant_speed { p.kinematics = Kinematics::ConstantSpeed; }
+            let i = Inputs { load_n: load, inflation_pa: inflation, speed_m_per_s: speed, wheel_speed_rad_per_s: spin, brake_torque_nm: brake };
+            let mut m = ContactModel::new(p, &i, Start::Steady).unwrap();
+            for _ in 0..3 {
+                m.advance(dt, &i).unwrap();
+                let r = m.report();
+                let all = [r.longitudinal_force_n, r.friction_coefficient, r.slip, r.centre_slip, r.wheel_speed_rad_per_s,
+                    r.wheel_acceleration_rad_per_s2, r.deflection_m, r.contact_length_m, r.loaded_radius_m,
+                    r.free_rolling_radius_m, r.peak_pressure_pa, r.breakaway_x_m, r.adhesion_fraction,
+                    r.max_sliding_speed_m_per_s, r.friction_power_w];
+                prop_assert!(all.iter().all(|v| v.is_finite()), "{r:?}");
+                prop_assert!(r.longitudinal_force_n.abs() <= p.friction.max_coefficient() * load.max(0.0) * (1.0 + 1e-9) + 1e-9, "{r:?}");
+                let x = 0.3 * r.contact_length_m;
+                let q = m.profile_at(x);
+                prop_assert!([q.pressure_pa, q.slip_speed_m_per_s, q.sliding_speed_m_per_s, q.available_mu, q.stress_pa].iter().all(|v| v.is_finite()));
+            }
+        }
+    }
+}
