@@ -1,0 +1,153 @@
+//! The checks build.rs runs on the model description, on broken variants of the real one.
+
+#[allow(dead_code)]
+#[path = "../build.rs"]
+mod build_script;
+
+use build_script::check_description;
+
+fn real_description() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .unwrap()
+}
+
+/// Applies one textual change (which must match) and returns the errors it causes.
+fn errors_after(from: &str, to: &str) -> Vec<String> {
+    let xml = real_description();
+    assert!(
+        xml.contains(from),
+        "test fixture: {from:?} not in the description"
+    );
+    match check_description(&xml.replacen(from, to, 1)) {
+        Ok(_) => Vec::new(),
+        Err(e) => e,
+    }
+}
+
+fn assert_rejected(from: &str, to: &str, expected: &str) {
+    let errors = errors_after(from, to);
+    assert!(
+        errors.iter().any(|e| e.contains(expected)),
+        "expected an error containing {expected:?}, got {errors:?}"
+    );
+}
+
+#[test]
+fn the_real_description_passes() {
+    let md = check_description(&real_description()).unwrap_or_else(|e| panic!("{e:?}"));
+    assert_eq!(md.model_variables.variables.len(), 22 + 5 + 15 + 6 * 41);
+}
+
+#[test]
+fn illegal_combinations_are_rejected() {
+    // An input with an initial attribute.
+    assert_rejected(
+        r#"name="Fz" valueReference="20" causality="input" variability="continuous""#,
+        r#"name="Fz" valueReference="20" causality="input" variability="continuous" initial="exact""#,
+        "not a legal FMI 2.0 combination",
+    );
+    // A continuous parameter.
+    assert_rejected(
+        r#"name="tire.R0" valueReference="1" causality="parameter" variability="fixed""#,
+        r#"name="tire.R0" valueReference="1" causality="parameter" variability="continuous""#,
+        "not a legal FMI 2.0 combination",
+    );
+    // An output with a start value although initial is calculated.
+    assert_rejected(
+        r#"<Real unit="N"/>"#,
+        r#"<Real unit="N" start="0"/>"#,
+        "must not have a start value",
+    );
+}
+
+#[test]
+fn duplicates_are_rejected() {
+    assert_rejected(
+        r#"name="tire.wc" valueReference="2""#,
+        r#"name="tire.wc" valueReference="1""#,
+        "duplicate Real value reference 1",
+    );
+    assert_rejected(
+        r#"name="tire.wc" valueReference="2""#,
+        r#"name="tire.R0" valueReference="2""#,
+        "duplicate variable name",
+    );
+}
+
+#[test]
+fn undefined_units_are_rejected() {
+    assert_rejected(
+        r#"<Real unit="N"/>"#,
+        r#"<Real unit="lbf"/>"#,
+        "undefined unit \"lbf\"",
+    );
+    assert_rejected(
+        r#"unit="m" displayUnit="mm""#,
+        r#"unit="m" displayUnit="inch""#,
+        "display unit \"inch\"",
+    );
+}
+
+#[test]
+fn structure_must_match_the_variables() {
+    let xml = real_description();
+    let first_output = xml.find("<Outputs>").unwrap();
+    let line = &xml[first_output..]
+        .lines()
+        .nth(1)
+        .unwrap()
+        .trim()
+        .to_string();
+    // Drop one output from <Outputs>.
+    let errors = match check_description(&xml.replacen(line.as_str(), "", 1)) {
+        Ok(_) => vec![],
+        Err(e) => e,
+    };
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("Outputs misses output \"Fx\"")),
+        "{errors:?}"
+    );
+    // An index that is no variable.
+    assert_rejected(
+        r#"<Unknown index="28"/>"#,
+        r#"<Unknown index="9999"/>"#,
+        "not a variable position",
+    );
+    // A parameter listed as an output.
+    assert_rejected(
+        r#"<Unknown index="28"/>"#,
+        r#"<Unknown index="1"/>"#,
+        "which is not an output",
+    );
+}
+
+#[test]
+fn schema_order_and_escaping_are_checked() {
+    let xml = real_description();
+    let log =
+        &xml[xml.find("  <LogCategories>").unwrap()..xml.find("  <DefaultExperiment").unwrap()];
+    let moved = xml.replacen(log, "", 1).replacen(
+        "  <UnitDefinitions>",
+        &format!("{log}  <UnitDefinitions>"),
+        1,
+    );
+    let errors = check_description(&moved).err().unwrap_or_default();
+    assert!(
+        errors.iter().any(|e| e.contains("must come before")),
+        "{errors:?}"
+    );
+    assert_rejected("&lt;= 0 is a wheel", "<= 0 is a wheel", "unescaped '<'");
+}
+
+#[test]
+fn guid_follows_the_content() {
+    let a = build_script::guid_of("a");
+    assert_ne!(a, build_script::guid_of("b"));
+    assert_eq!(a.len(), 38);
+    assert!(a.starts_with('{') && a.ends_with('}'));
+}
