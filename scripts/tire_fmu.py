@@ -1,0 +1,113 @@
+"""A small convenience layer over fmpy's FMU2Slave for BrakeContact.fmu.
+
+Variables are addressed by their model-description names; the FMU runs through its C ABI
+exactly as in any other fmpy program. Used by the demo and the tests.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import functools
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2StepFinishedTYPE,
+)
+from fmpy.logging import addLoggerProxy
+
+
+@functools.lru_cache(maxsize=None)
+def _unpacked(fmu_path: str):
+    return read_model_description(fmu_path), extract(fmu_path)
+
+
+class TireFMU:
+    """One BrakeContact instance, initialised with the given start values."""
+
+    def __init__(self, fmu_path, start_values=None, name="tire", logging_on=False, start_time=0.0, stop_time=None):
+        self.model_description, self.unzip_dir = _unpacked(str(fmu_path))
+        self.variables = {v.name: v for v in self.model_description.modelVariables}
+        self.messages: list[tuple[int, str, str]] = []
+
+        def log(_env, _instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode(errors="replace")))
+
+        # Keep the ctypes callbacks alive as long as the instance.
+        self._logger = fmi2CallbackLoggerTYPE(log)
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = self._logger
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(0)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(0)
+        self._callbacks.stepFinished = fmi2StepFinishedTYPE(0)
+        addLoggerProxy(ctypes.byref(self._callbacks))  # formats the variadic message
+
+        self.fmu = FMU2Slave(
+            guid=self.model_description.guid,
+            unzipDirectory=self.unzip_dir,
+            modelIdentifier=self.model_description.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        for key, value in (start_values or {}).items():
+            self.set(key, value)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.time = start_time
+
+    def vr(self, name):
+        return self.variables[name].valueReference
+
+    def set(self, name, value):
+        v = self.variables[name]
+        if v.type == "Real":
+            self.fmu.setReal([v.valueReference], [float(value)])
+        elif v.type in ("Integer", "Enumeration"):
+            self.fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            self.fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            raise TypeError(f"{name} is a {v.type}")
+
+    def set_inputs(self, **inputs):
+        names = list(inputs)
+        self.fmu.setReal([self.vr(n) for n in names], [float(inputs[n]) for n in names])
+
+    def get(self, *names):
+        values = self.fmu.getReal([self.vr(n) for n in names])
+        return values[0] if len(names) == 1 else values
+
+    def step(self, h):
+        self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self.time += h
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        try:
+            self.close()
+        except Exception:
+            if exc[0] is None:
+                raise
+        return False
+
+
+def enumeration_value(fmu_path, type_name, item):
+    """The integer of an enumeration item, read from the model description."""
+    md, _ = _unpacked(str(fmu_path))
+    for t in md.typeDefinitions:
+        if t.name == type_name:
+            for i in t.items:
+                if i.name == item:
+                    return int(i.value)
+    raise KeyError(f"{type_name}.{item}")
