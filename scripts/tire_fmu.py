@@ -60,6 +60,16 @@ class TireFMU:
         self.fmu.exitInitializationMode()
         self.time = start_time
 
+    def restart(self, start_values=None):
+        """fmi2Reset, new start values, initialization: a fresh experiment on this instance."""
+        self.fmu.reset()
+        self.fmu.setupExperiment(startTime=0.0)
+        for key, value in (start_values or {}).items():
+            self.set(key, value)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.time = 0.0
+
     def vr(self, name):
         return self.variables[name].valueReference
 

@@ -1,0 +1,49 @@
+"""The ABS demonstration's claims, checked on shortened stops (80 km/h) through fmpy."""
+
+import pytest
+
+from braking import peak_slip, roads, simulate_stop
+
+START = 80.0 / 3.6
+
+
+@pytest.fixture(scope="module")
+def road_set(fmu_path):
+    return roads(fmu_path)
+
+
+@pytest.mark.parametrize("road", ["paper", "dry", "wet", "snow"])
+def test_abs_beats_locked_and_nears_the_ideal(fmu_path, road_set, road):
+    values = road_set[road]
+    peak = peak_slip(fmu_path, values)
+    assert (peak.peak_mu > peak.locked_mu).all(), "every road here has a tire curve with a peak"
+    abs_run = simulate_stop(fmu_path, values, mode="abs", start_speed=START)
+    locked = simulate_stop(fmu_path, values, mode="locked", start_speed=START)
+    ideal = simulate_stop(fmu_path, values, mode="ideal", peak=peak, start_speed=START)
+    assert abs_run.distance_m < locked.distance_m
+    assert abs_run.distance_m < 1.15 * ideal.distance_m, f"ABS {abs_run.distance_m:.2f} m, ideal {ideal.distance_m:.2f} m"
+    assert ideal.distance_m < locked.distance_m
+    # The wheel never stays locked above the cut-off, and the ABS cycles like a real one.
+    assert abs_run.longest_lock_s() <= 0.05
+    assert 2.0 <= abs_run.cycles_per_s <= 20.0, abs_run.cycles_per_s
+    # Without ABS it does lock.
+    assert locked.longest_lock_s() > 0.5
+
+
+def test_integrated_wheel_distance_does_not_depend_on_the_step(fmu_path, road_set):
+    fine = simulate_stop(fmu_path, road_set["dry"], mode="abs", step_s=0.001, start_speed=START)
+    coarse = simulate_stop(fmu_path, road_set["dry"], mode="abs", step_s=0.005, start_speed=START)
+    assert coarse.distance_m == pytest.approx(fine.distance_m, rel=0.01)
+
+
+def test_exchanging_the_spin_chatters_at_low_speed_and_the_integrated_wheel_does_not(fmu_path, road_set):
+    dry = road_set["dry"]
+    steady_brake = dict(mode="constant", constant_torque=400.0, start_speed=6.0, step_s=0.01)
+    integrated = simulate_stop(fmu_path, dry, **steady_brake)
+    exchanged = simulate_stop(fmu_path, dry, wheel="exchanged", **steady_brake)
+    assert exchanged.chatter() > 0.05, "the exchanged wheel alternates step to step below 5 m/s"
+    assert integrated.chatter() < 0.2 * exchanged.chatter()
+    # In the ABS stop too the exchanged wheel alternates more at the same step.
+    abs_integrated = simulate_stop(fmu_path, dry, mode="abs", step_s=0.01, start_speed=START)
+    abs_exchanged = simulate_stop(fmu_path, dry, mode="abs", wheel="exchanged", step_s=0.01, start_speed=START)
+    assert abs_exchanged.chatter() > abs_integrated.chatter()
