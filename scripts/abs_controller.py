@@ -24,15 +24,15 @@ BUILD, HOLD, DUMP, OFF = "build", "hold", "dump", "off"
 class AbsController:
     max_pressure_bar: float = 100.0
     first_rise_bar_s: float = 1500.0
-    rise_bar_s: float = 200.0
-    dump_bar_s: float = 500.0
-    relative_decel_threshold_m_s2: float = 25.0
-    first_rise_decel_threshold_m_s2: float = 120.0
+    rise_bar_s: float = 100.0
+    dump_bar_s: float = 300.0
+    relative_decel_threshold_m_s2: float = 15.0
+    first_rise_decel_threshold_m_s2: float = 80.0
     relative_accel_threshold_m_s2: float = 4.0
     slip_min: float = 0.04
     slip_max: float = 0.35
-    reapply_fraction: float = 0.7
-    max_hold_s: float = 0.04
+    reapply_fraction: float = 0.8
+    max_hold_s: float = 0.03
     cutoff_speed_m_s: float = 2.0
 
     pressure_bar: float = 0.0

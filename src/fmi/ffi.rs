@@ -10,6 +10,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::description::{GUID, MODEL_IDENTIFIER};
 use super::slave::{LogSink, Slave};
+use super::snapshot::{self, Snapshot};
 use super::state::allowed;
 use super::status::{Category, Failure, FmiResult, Status};
 use super::types::*;
@@ -319,39 +320,78 @@ fmi_export!(fmi2SetString(vr: *const fmi2ValueReference, n: usize, _values: *con
     }
 });
 
-fmi_export!(fmi2GetFMUstate(_state: *mut fmi2FMUstate) |_slave| {
-    Err(Failure::unsupported("fmi2GetFMUstate", "canGetAndSetFMUstate is false"))
+fmi_export!(fmi2GetFMUstate(state: *mut fmi2FMUstate) |slave| {
+    // SAFETY: a non-NULL pointer to the importer's FMUstate variable.
+    let slot = unsafe { state.as_mut() }.ok_or_else(|| Failure::error("fmi2GetFMUstate: FMUstate pointer is NULL"))?;
+    // SAFETY: a non-NULL *slot is a state this FMU made (standard: pass a previous state to reuse).
+    match unsafe { (*slot as *mut Snapshot).as_mut() } {
+        Some(existing) => slave.snapshot_into(existing),
+        None => *slot = Box::into_raw(Box::new(slave.snapshot())) as fmi2FMUstate,
+    }
+    Ok(Status::Ok)
 });
 
-fmi_export!(fmi2SetFMUstate(_state: fmi2FMUstate) |_slave| {
-    Err(Failure::unsupported("fmi2SetFMUstate", "canGetAndSetFMUstate is false"))
+fmi_export!(fmi2SetFMUstate(state: fmi2FMUstate) |slave| {
+    // SAFETY: NULL or a state this FMU made.
+    let snapshot = unsafe { (state as *const Snapshot).as_ref() }.ok_or_else(|| Failure::error("fmi2SetFMUstate: FMUstate is NULL"))?;
+    slave.restore(snapshot)
 });
 
 fmi_export!(fmi2FreeFMUstate(state: *mut fmi2FMUstate) |_slave| {
-    if state.is_null() || unsafe { (*state).is_null() } {
-        return Ok(Status::Ok);
+    // SAFETY: NULL, or a pointer to NULL or to a state this FMU made and has not freed.
+    if let Some(slot) = unsafe { state.as_mut() } {
+        if !slot.is_null() {
+            drop(unsafe { Box::from_raw(*slot as *mut Snapshot) });
+            *slot = std::ptr::null_mut();
+        }
     }
-    Err(Failure::unsupported("fmi2FreeFMUstate", "canGetAndSetFMUstate is false"))
+    Ok(Status::Ok)
 });
 
-fmi_export!(fmi2SerializedFMUstateSize(_state: fmi2FMUstate, _size: *mut usize) |_slave| {
-    Err(Failure::unsupported("fmi2SerializedFMUstateSize", "canSerializeFMUstate is false"))
+/// # Safety
+/// NULL or a state this FMU made.
+unsafe fn snapshot_ref<'a>(state: fmi2FMUstate, function: &str) -> FmiResult<&'a Snapshot> {
+    // SAFETY: by the caller's contract.
+    unsafe { (state as *const Snapshot).as_ref() }
+        .ok_or_else(|| Failure::error(format!("{function}: FMUstate is NULL")))
+}
+
+fmi_export!(fmi2SerializedFMUstateSize(state: fmi2FMUstate, size: *mut usize) |_slave| {
+    let bytes = snapshot::serialize(unsafe { snapshot_ref(state, "fmi2SerializedFMUstateSize")? });
+    let size = unsafe { output(size, 1, "size")? };
+    size[0] = bytes.len();
+    Ok(Status::Ok)
 });
 
-fmi_export!(fmi2SerializeFMUstate(_state: fmi2FMUstate, _bytes: *mut fmi2Byte, _size: usize) |_slave| {
-    Err(Failure::unsupported("fmi2SerializeFMUstate", "canSerializeFMUstate is false"))
+fmi_export!(fmi2SerializeFMUstate(state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) |_slave| {
+    let serialized = snapshot::serialize(unsafe { snapshot_ref(state, "fmi2SerializeFMUstate")? });
+    if size < serialized.len() {
+        return Err(Failure::error(format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}", serialized.len())));
+    }
+    let target = unsafe { output(bytes as *mut u8, serialized.len(), "serializedState")? };
+    target.copy_from_slice(&serialized);
+    Ok(Status::Ok)
 });
 
-fmi_export!(fmi2DeSerializeFMUstate(_bytes: *const fmi2Byte, _size: usize, _state: *mut fmi2FMUstate) |_slave| {
-    Err(Failure::unsupported("fmi2DeSerializeFMUstate", "canSerializeFMUstate is false"))
+fmi_export!(fmi2DeSerializeFMUstate(bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) |_slave| {
+    let slot = unsafe { state.as_mut() }.ok_or_else(|| Failure::error("fmi2DeSerializeFMUstate: FMUstate pointer is NULL"))?;
+    let buffer = unsafe { input(bytes as *const u8, size, "serializedState")? };
+    let snapshot = snapshot::deserialize(buffer).map_err(|why| Failure::error(format!("fmi2DeSerializeFMUstate: rejected: {why}")))?;
+    // SAFETY: a non-NULL *slot is a state this FMU made; it is overwritten in place.
+    match unsafe { (*slot as *mut Snapshot).as_mut() } {
+        Some(existing) => *existing = snapshot,
+        None => *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate,
+    }
+    Ok(Status::Ok)
 });
 
 fmi_export!(fmi2GetDirectionalDerivative(_unknown: *const fmi2ValueReference, _nu: usize, _known: *const fmi2ValueReference, _nk: usize, _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real) |_slave| {
     Err(Failure::unsupported("fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false"))
 });
 
-fmi_export!(fmi2SetRealInputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _values: *const fmi2Real) |_slave| {
-    Err(Failure::unsupported("fmi2SetRealInputDerivatives", "canInterpolateInputs is false"))
+fmi_export!(fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, values: *const fmi2Real) |slave| {
+    let (vr, order, values) = unsafe { (input(vr, n, "vr")?, input(order, n, "order")?, input(values, n, "value")?) };
+    slave.set_input_derivatives(vr, order, values)
 });
 
 fmi_export!(fmi2GetRealOutputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _values: *mut fmi2Real) |_slave| {

@@ -10,7 +10,7 @@ use crate::physics::{
 };
 
 /// Everything a master can set, in SI units.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Settings {
     pub tire: TireParams,
     pub tread_stiffness_n_per_m3: f64,

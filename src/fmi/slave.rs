@@ -8,9 +8,10 @@ use super::description::{
     VariableInfo, LOG_CATEGORIES,
 };
 use super::settings::Settings;
+use super::snapshot::Snapshot;
 use super::state::MachineState;
 use super::status::{Category, Failure, FmiResult, Status};
-use crate::physics::{ContactModel, ContactReport, ProfilePoint, Start};
+use crate::physics::{ContactModel, ContactReport, Inputs, ProfilePoint, Start};
 
 /// Number of sample points of each `contact.*` array.
 pub const PROFILE_POINTS: usize = 41;
@@ -114,7 +115,19 @@ pub struct Slave {
     model: Option<ContactModel>,
     /// Outputs of the current communication point, computed when first asked for.
     outputs: Option<Outputs>,
+    /// d/dt of the inputs over the next step (fmi2SetRealInputDerivatives, order 1).
+    input_rates: Inputs,
+    /// The model before a ramped step, to restore if the geometry fails inside it.
+    rollback: Option<ContactModel>,
 }
+
+const NO_RATES: Inputs = Inputs {
+    load_n: 0.0,
+    inflation_pa: 0.0,
+    speed_m_per_s: 0.0,
+    wheel_speed_rad_per_s: 0.0,
+    brake_torque_nm: 0.0,
+};
 
 /// Relative tolerance on the communication point, for masters that compute it as t0 + n·h.
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -140,6 +153,8 @@ impl Slave {
             stop_time_s: None,
             model: None,
             outputs: None,
+            input_rates: NO_RATES,
+            rollback: None,
         }
     }
 
@@ -253,6 +268,7 @@ impl Slave {
         self.stop_time_s = None;
         self.model = None;
         self.outputs = None;
+        self.input_rates = NO_RATES;
         self.log(Status::Ok, Category::Events, "reset to the start values");
         Ok(Status::Ok)
     }
@@ -392,7 +408,49 @@ impl Slave {
                 .real_mut(info.variable)
                 .expect("settable variables have a slot") = *value;
         }
-        self.commit(F, candidate)
+        self.commit(F, candidate)?;
+        // A newly set input holds until its derivative is given again.
+        for vr in vrs {
+            if let Some(rate) =
+                real_variable(*vr).and_then(|info| rate_slot(&mut self.input_rates, info.variable))
+            {
+                *rate = 0.0;
+            }
+        }
+        Ok(Status::Ok)
+    }
+
+    /// First derivatives of continuous inputs: each then varies linearly over the next step
+    /// (canInterpolateInputs; only order 1).
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> FmiResult {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let mut rates = self.input_rates;
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
+            let slot = rate_slot(&mut rates, info.variable).ok_or_else(|| {
+                Failure::error(format!("{F}: {} is not a continuous input", info.name))
+            })?;
+            if *order != 1 {
+                return Err(Failure::error(format!(
+                    "{F}: order {order} for {}: only order 1 is supported",
+                    info.name
+                )));
+            }
+            if !value.is_finite() {
+                return Err(Failure::error(format!(
+                    "{F}: d({})/dt = {value} is not finite; nothing was changed",
+                    info.name
+                )));
+            }
+            *slot = *value;
+        }
+        self.input_rates = rates;
+        Ok(Status::Ok)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
@@ -437,34 +495,104 @@ impl Slave {
                 self.time_s
             )));
         }
-        let end = communication_point_s + step_s;
+        let end_time = communication_point_s + step_s;
         if let Some(stop) = self.stop_time_s {
-            if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+            if end_time > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
-                    "{F}: a step to {end} s goes past the defined stopTime {stop} s"
+                    "{F}: a step to {end_time} s goes past the defined stopTime {stop} s"
                 )));
             }
         }
-        let inputs = self.settings.inputs;
+        let start = self.settings.inputs;
+        let r = self.input_rates;
+        let end = Inputs {
+            load_n: start.load_n + step_s * r.load_n,
+            inflation_pa: start.inflation_pa + step_s * r.inflation_pa,
+            speed_m_per_s: start.speed_m_per_s + step_s * r.speed_m_per_s,
+            wheel_speed_rad_per_s: start.wheel_speed_rad_per_s + step_s * r.wheel_speed_rad_per_s,
+            brake_torque_nm: start.brake_torque_nm + step_s * r.brake_torque_nm,
+        };
+        let ramped = end != start;
         let model = self
             .model
             .as_mut()
             .ok_or_else(|| Failure::error(format!("{F}: no model (not initialized)")))?;
-        if let Err(e) = model.advance(step_s, &inputs) {
+        if ramped {
+            // A held step fails before it changes anything; a ramp may fail inside.
+            match self.rollback.as_mut() {
+                Some(saved) => saved.clone_from(model),
+                None => self.rollback = Some(model.clone()),
+            }
+        }
+        if let Err(e) = model.advance_ramp(step_s, &start, &end) {
+            if let (true, Some(saved)) = (ramped, self.rollback.as_ref()) {
+                model.clone_from(saved);
+            }
             self.state = MachineState::Error;
             return Err(Failure::error(format!(
                 "{F}: step from {communication_point_s} s rejected: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the state stays at t = {} s",
-                inputs.load_n, inputs.inflation_pa, inputs.speed_m_per_s, inputs.wheel_speed_rad_per_s, inputs.brake_torque_nm, self.time_s
+                start.load_n, start.inflation_pa, start.speed_m_per_s, start.wheel_speed_rad_per_s, start.brake_torque_nm, self.time_s
             )));
         }
-        self.time_s = end;
+        self.time_s = end_time;
         self.outputs = None;
+        if ramped {
+            // The inputs went on linearly to the end of the step; the rates are used up.
+            self.settings.inputs = end;
+            self.input_rates = NO_RATES;
+        }
         Ok(Status::Ok)
     }
 
     pub fn last_successful_time(&self) -> f64 {
         self.time_s
     }
+
+    /// A complete snapshot (fmi2GetFMUstate).
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            state: self.state,
+            settings: self.settings,
+            time_s: self.time_s,
+            stop_time_s: self.stop_time_s,
+            input_rates: self.input_rates,
+            model: self.model.clone(),
+        }
+    }
+
+    /// Retakes a snapshot into an existing one, reusing its buffers.
+    pub fn snapshot_into(&self, target: &mut Snapshot) {
+        target.state = self.state;
+        target.settings = self.settings;
+        target.time_s = self.time_s;
+        target.stop_time_s = self.stop_time_s;
+        target.input_rates = self.input_rates;
+        target.model.clone_from(&self.model);
+    }
+
+    /// fmi2SetFMUstate: the instance continues exactly as from the snapshot.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> FmiResult {
+        self.state = snapshot.state;
+        self.settings = snapshot.settings;
+        self.time_s = snapshot.time_s;
+        self.stop_time_s = snapshot.stop_time_s;
+        self.input_rates = snapshot.input_rates;
+        self.model.clone_from(&snapshot.model);
+        self.outputs = None;
+        Ok(Status::Ok)
+    }
+}
+
+/// Where the time derivative of a continuous input is kept.
+fn rate_slot(rates: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
+    Some(match v {
+        RealVariable::Fz => &mut rates.load_n,
+        RealVariable::Pa => &mut rates.inflation_pa,
+        RealVariable::V => &mut rates.speed_m_per_s,
+        RealVariable::Omega => &mut rates.wheel_speed_rad_per_s,
+        RealVariable::Tb => &mut rates.brake_torque_nm,
+        _ => return None,
+    })
 }
 
 fn unknown(function: &str, kind: &str, vr: u32) -> Failure {

@@ -1,6 +1,6 @@
 //! Friction against sliding speed (Eq. 15 and the exponential law model.md §5 allows).
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum FrictionLaw {
     /// μ = μ0 − β·Vs, floored at μmin (Eq. 15).
     Linear,
@@ -8,7 +8,7 @@ pub enum FrictionLaw {
     Exponential,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrictionParams {
     pub law: FrictionLaw,
     /// μ0, static coefficient [1].

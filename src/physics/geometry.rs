@@ -4,7 +4,7 @@ use super::error::{finite, ContactError};
 use super::pressure::{PressureProfile, PressureShape};
 
 /// Constants of one tire, SI units.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TireParams {
     /// R0, free radius [m].
     pub free_radius_m: f64,

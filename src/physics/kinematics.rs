@@ -7,7 +7,7 @@
 
 use super::geometry::Contact;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Kinematics {
     /// The paper's rigid rotation, V1(x) = ω·(h² + x²)/h.
     RigidRotation,

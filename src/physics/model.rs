@@ -9,7 +9,7 @@ use super::tread::{Sweep, TreadElement, TreadLaw, TreadState};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModelParams {
     pub tire: TireParams,
     /// Kx, longitudinal tread stiffness per unit contact area [N/m³].
@@ -118,7 +118,7 @@ impl ModelParams {
 }
 
 /// What the unit is driven with over a step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     /// Fz, vertical load; ≤ 0 is a wheel off the ground [N].
     pub load_n: f64,
@@ -225,8 +225,20 @@ pub fn regularised_slip(speed: f64, rolling_speed: f64) -> f64 {
     }
 }
 
+/// Everything that evolves, with the parameters: what a snapshot must keep. The contact
+/// and the node positions are not in it; they follow from these.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ModelState {
+    pub params: ModelParams,
+    pub elements: Vec<TreadElement>,
+    pub phase: f64,
+    pub direction: f64,
+    pub wheel_speed_rad_per_s: f64,
+    pub inputs: Inputs,
+}
+
 /// A braking contact that evolves in time.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct ContactModel {
     params: ModelParams,
     tread: TreadState,
@@ -238,7 +250,99 @@ pub struct ContactModel {
     contact: Contact,
 }
 
+impl Clone for ContactModel {
+    fn clone(&self) -> Self {
+        ContactModel {
+            params: self.params,
+            tread: self.tread.clone(),
+            direction: self.direction,
+            wheel_speed_rad_per_s: self.wheel_speed_rad_per_s,
+            inputs: self.inputs,
+            contact: self.contact,
+        }
+    }
+
+    /// Reuses the tread's buffers.
+    fn clone_from(&mut self, source: &Self) {
+        self.params = source.params;
+        self.tread.clone_from(&source.tread);
+        self.direction = source.direction;
+        self.wheel_speed_rad_per_s = source.wheel_speed_rad_per_s;
+        self.inputs = source.inputs;
+        self.contact = source.contact;
+    }
+}
+
 impl ContactModel {
+    /// The state to save.
+    pub fn state(&self) -> ModelState {
+        ModelState {
+            params: self.params,
+            elements: self.tread.elements().to_vec(),
+            phase: self.tread.phase(),
+            direction: self.direction,
+            wheel_speed_rad_per_s: self.wheel_speed_rad_per_s,
+            inputs: self.inputs,
+        }
+    }
+
+    /// A model from a saved state, checked for consistency first: an invalid state is an
+    /// error, never a model that breaks later.
+    pub fn from_state(state: ModelState) -> Result<ContactModel, ContactError> {
+        let p = state.params;
+        p.validate()?;
+        state.inputs.validate()?;
+        if state.elements.len() != p.element_count {
+            return Err(ContactError::OutOfRange {
+                quantity: "tread elements",
+                value: state.elements.len() as f64,
+                valid: "tread.n",
+            });
+        }
+        if !(0.0..1.0).contains(&state.phase) {
+            return Err(ContactError::OutOfRange {
+                quantity: "tread phase",
+                value: state.phase,
+                valid: "[0, 1)",
+            });
+        }
+        if state.direction != 1.0 && state.direction != -1.0 {
+            return Err(ContactError::OutOfRange {
+                quantity: "travel direction",
+                value: state.direction,
+                valid: "{-1, 1}",
+            });
+        }
+        finite("omegaWheel", state.wheel_speed_rad_per_s)?;
+        for e in &state.elements {
+            finite("tread deformation", e.deformation_m)?;
+            finite("tread sliding speed", e.sliding_speed_m_per_s)?;
+            if ![-1.0, 0.0, 1.0].contains(&e.slide_direction) || e.sliding_speed_m_per_s < 0.0 {
+                return Err(ContactError::OutOfRange {
+                    quantity: "tread element",
+                    value: e.slide_direction,
+                    valid: "stuck or sliding",
+                });
+            }
+        }
+        let contact = Contact::new(
+            &p.tire,
+            p.pressure,
+            state.inputs.load_n,
+            state.inputs.inflation_pa,
+        )?;
+        let mut tread = TreadState::from_parts(state.elements, state.phase);
+        tread.refresh_nodes(&contact, p.kinematics);
+        Ok(ContactModel {
+            params: p,
+            tread,
+            direction: state.direction,
+            wheel_speed_rad_per_s: state.wheel_speed_rad_per_s,
+            inputs: state.inputs,
+            contact,
+        })
+    }
+
     pub fn new(params: ModelParams, initial: &Inputs, start: Start) -> Result<Self, ContactError> {
         params.validate()?;
         initial.validate()?;
@@ -318,9 +422,11 @@ impl ContactModel {
         end.validate()?;
         let p = self.params;
         let contact_start = Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?;
-        if end != start {
-            Contact::new(&p.tire, p.pressure, end.load_n, end.inflation_pa)?;
-        }
+        let contact_end = if end != start {
+            Contact::new(&p.tire, p.pressure, end.load_n, end.inflation_pa)?
+        } else {
+            contact_start
+        };
         let law = p.tread_law();
         let mut elapsed = 0.0;
         while elapsed < dt {
@@ -402,6 +508,10 @@ impl ContactModel {
             self.contact = contact;
             elapsed += substep;
         }
+        // Leave the contact (and its nodes) as the end inputs define it, so that the state is
+        // a function of what `state()` saves.
+        self.contact = contact_end;
+        self.tread.refresh_nodes(&contact_end, p.kinematics);
         self.inputs = *end;
         if p.wheel.mode == WheelMode::Prescribed {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;

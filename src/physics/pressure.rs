@@ -1,7 +1,7 @@
 //! Contact pressure along x (Eq. 17–18), uniform across the width.
 
 /// Which distribution the contact carries.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum PressureShape {
     /// p = pmax·(1 − x²/a²), pmax = 3·Fz/(2·lc·wc) (Eq. 17–18).
     Parabolic,

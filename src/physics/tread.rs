@@ -9,7 +9,7 @@ use super::geometry::Contact;
 use super::kinematics::Kinematics;
 
 /// One element's state.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TreadElement {
     /// e, tip displacement relative to the base, positive rearward [m]; τ = Kx·e.
     pub deformation_m: f64,
@@ -94,7 +94,7 @@ impl TreadElement {
 /// N elements spread evenly in ξ over the contact, in travel order (0 next to the leading
 /// edge). Element j sits at ξ = 1 − (j + θ)·2/N; when θ reaches 1 the last one leaves at the
 /// trailing edge and an undeformed one enters at the leading edge.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct TreadState {
     elements: Vec<TreadElement>,
     /// θ ∈ [0, 1): how far the elements are between two entries.
@@ -114,7 +114,37 @@ pub struct Sweep {
     pub speed_m_per_s: f64,
 }
 
+impl Clone for TreadState {
+    fn clone(&self) -> Self {
+        TreadState {
+            elements: self.elements.clone(),
+            phase: self.phase,
+            nodes_m: self.nodes_m.clone(),
+            nodes_for: self.nodes_for,
+        }
+    }
+
+    /// Reuses the buffers: snapshots of the same instance allocate nothing.
+    fn clone_from(&mut self, source: &Self) {
+        self.elements.clone_from(&source.elements);
+        self.phase = source.phase;
+        self.nodes_m.clone_from(&source.nodes_m);
+        self.nodes_for = source.nodes_for;
+    }
+}
+
 impl TreadState {
+    /// Rebuilds a state from its elements and phase (as saved by [`TreadState::elements`]).
+    pub fn from_parts(elements: Vec<TreadElement>, phase: f64) -> TreadState {
+        let n = elements.len();
+        TreadState {
+            elements,
+            phase,
+            nodes_m: vec![0.0; n + 1],
+            nodes_for: None,
+        }
+    }
+
     pub fn new(element_count: usize) -> TreadState {
         TreadState {
             elements: vec![TreadElement::default(); element_count],

@@ -1,6 +1,6 @@
 //! Wheel spin (model.md §7): J·dω/dt = −Fx·h − Tb·sgn(ω), the brake a Coulomb torque.
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum WheelMode {
     /// ω is an input; Tb only feeds the reported acceleration.
     Prescribed,
@@ -8,7 +8,7 @@ pub enum WheelMode {
     Integrated,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WheelParams {
     pub mode: WheelMode,
     /// J, spin inertia of wheel and brake [kg·m²].

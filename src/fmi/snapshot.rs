@@ -1,0 +1,158 @@
+//! FMU states (fmi2GetFMUstate …) and their serialized form.
+//!
+//! Serialized layout, all integers little-endian:
+//!
+//! | bytes | content |
+//! | --- | --- |
+//! | 4 | magic `BCST` |
+//! | 4 | format version |
+//! | 38 | the FMU's GUID |
+//! | 8 | payload length |
+//! | n | payload: the snapshot, postcard-encoded |
+//! | 4 | CRC-32 of everything before |
+
+use serde::{Deserialize, Serialize};
+
+use super::description::GUID;
+use super::settings::Settings;
+use super::state::MachineState;
+use crate::physics::{ContactModel, Inputs};
+
+pub const MAGIC: &[u8; 4] = b"BCST";
+pub const FORMAT_VERSION: u32 = 1;
+const HEADER_LEN: usize = 4 + 4 + 38 + 8;
+
+/// Everything that makes an instance continue the way it would have: the state machine,
+/// the time, every value set, the input derivatives and the contact model.
+#[derive(Debug, PartialEq)]
+pub struct Snapshot {
+    pub state: MachineState,
+    pub settings: Settings,
+    pub time_s: f64,
+    pub stop_time_s: Option<f64>,
+    pub input_rates: Inputs,
+    pub model: Option<ContactModel>,
+}
+
+impl Clone for Snapshot {
+    fn clone(&self) -> Self {
+        Snapshot {
+            model: self.model.clone(),
+            ..*self
+        }
+    }
+
+    /// Reuses the model's buffers: retaking a state allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        self.state = source.state;
+        self.settings = source.settings;
+        self.time_s = source.time_s;
+        self.stop_time_s = source.stop_time_s;
+        self.input_rates = source.input_rates;
+        self.model.clone_from(&source.model);
+    }
+}
+
+/// The wire form; the model travels as its [`crate::physics::model::ModelState`].
+#[derive(Serialize, Deserialize)]
+struct Wire {
+    state: u32,
+    settings: Settings,
+    time_s: f64,
+    stop_time_s: Option<f64>,
+    input_rates: Inputs,
+    model: Option<crate::physics::model::ModelState>,
+}
+
+const STATES: [MachineState; 8] = [
+    MachineState::Instantiated,
+    MachineState::InitializationMode,
+    MachineState::StepComplete,
+    MachineState::StepFailed,
+    MachineState::StepCanceled,
+    MachineState::Terminated,
+    MachineState::Error,
+    MachineState::Fatal,
+];
+
+pub fn serialize(snapshot: &Snapshot) -> Vec<u8> {
+    let wire = Wire {
+        state: snapshot.state.bit(),
+        settings: snapshot.settings,
+        time_s: snapshot.time_s,
+        stop_time_s: snapshot.stop_time_s,
+        input_rates: snapshot.input_rates,
+        model: snapshot.model.as_ref().map(ContactModel::state),
+    };
+    let payload = postcard::to_allocvec(&wire).expect("plain data always encodes");
+    let mut out = Vec::with_capacity(HEADER_LEN + payload.len() + 4);
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(GUID.as_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&payload);
+    let crc = crc32fast::hash(&out);
+    out.extend_from_slice(&crc.to_le_bytes());
+    out
+}
+
+/// Checks everything before building anything; the reason names what is wrong.
+pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+    if bytes.len() < HEADER_LEN + 4 {
+        return Err(format!(
+            "{} bytes is shorter than any BrakeContact state ({} bytes at least)",
+            bytes.len(),
+            HEADER_LEN + 4
+        ));
+    }
+    if &bytes[0..4] != MAGIC {
+        return Err("not a BrakeContact state (magic tag missing)".into());
+    }
+    let version = u32::from_le_bytes(bytes[4..8].try_into().expect("4 bytes"));
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "state format version {version}; this FMU reads version {FORMAT_VERSION}"
+        ));
+    }
+    let guid = &bytes[8..46];
+    if guid != GUID.as_bytes() {
+        return Err(format!(
+            "state of another FMU (GUID {}); this one is {GUID}",
+            String::from_utf8_lossy(guid)
+        ));
+    }
+    let declared = u64::from_le_bytes(bytes[46..54].try_into().expect("8 bytes"));
+    let expected_total = (HEADER_LEN as u64)
+        .checked_add(declared)
+        .and_then(|n| n.checked_add(4));
+    if expected_total != Some(bytes.len() as u64) {
+        return Err(format!(
+            "length mismatch: the header announces {declared} payload bytes, the buffer has {}",
+            bytes.len()
+        ));
+    }
+    let (body, crc) = bytes.split_at(bytes.len() - 4);
+    let stored = u32::from_le_bytes(crc.try_into().expect("4 bytes"));
+    if crc32fast::hash(body) != stored {
+        return Err("checksum mismatch: the state is corrupted".into());
+    }
+    let wire: Wire = postcard::from_bytes(&body[HEADER_LEN..])
+        .map_err(|e| format!("undecodable payload: {e}"))?;
+    let state = STATES
+        .into_iter()
+        .find(|s| s.bit() == wire.state)
+        .ok_or_else(|| format!("unknown machine state {}", wire.state))?;
+    let model = wire
+        .model
+        .map(ContactModel::from_state)
+        .transpose()
+        .map_err(|e| format!("inconsistent contact state: {e}"))?;
+    Ok(Snapshot {
+        state,
+        settings: wire.settings,
+        time_s: wire.time_s,
+        stop_time_s: wire.stop_time_s,
+        input_rates: wire.input_rates,
+        model,
+    })
+}
