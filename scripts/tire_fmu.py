@@ -18,7 +18,8 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
     fmi2StepFinishedTYPE,
 )
-from fmpy.logging import addLoggerProxy
+
+_LOGGER_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p)
 
 
 @functools.lru_cache(maxsize=None)
@@ -34,17 +35,20 @@ class TireFMU:
         self.variables = {v.name: v for v in self.model_description.modelVariables}
         self.messages: list[tuple[int, str, str]] = []
 
-        def log(_env, _instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode(errors="replace")))
+        def log(_env, _instance, status, category, message_format, message):
+            # BrakeContact always logs as (…, "%s", message); on x86-64 the first variadic
+            # argument arrives like a sixth parameter.
+            text = message if message_format == b"%s" else message_format
+            self.messages.append((status, category.decode(), text.decode(errors="replace")))
 
-        # Keep the ctypes callbacks alive as long as the instance.
-        self._logger = fmi2CallbackLoggerTYPE(log)
+        # Keep the ctypes callbacks alive as long as the instance. fmpy's own logger proxy
+        # would route every instance's messages to the last one registered.
+        self._logger = _LOGGER_TYPE(log)
         self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = self._logger
+        self._callbacks.logger = ctypes.cast(self._logger, fmi2CallbackLoggerTYPE)
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(0)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(0)
         self._callbacks.stepFinished = fmi2StepFinishedTYPE(0)
-        addLoggerProxy(ctypes.byref(self._callbacks))  # formats the variadic message
 
         self.fmu = FMU2Slave(
             guid=self.model_description.guid,

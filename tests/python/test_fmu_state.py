@@ -1,0 +1,267 @@
+"""FMU state, serialization, reset, variable steps, input interpolation, status, several
+instances at once: through fmpy, and four wheels in libcosim."""
+
+import random
+import struct
+import threading
+import zlib
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from tire_fmu import TireFMU, enumeration_value
+
+OUTPUTS = ["Fx", "mu", "slip", "omegaWheel", "omegaDot", "xC", "adhesionFraction", "frictionPower", "contact.tau[17]"]
+
+
+def integrated(fmu_path, **extra):
+    return {"wheel.mode": enumeration_value(fmu_path, "WheelMode", "integrated"), **extra}
+
+
+def abs_like_inputs(k, h=1e-3):
+    t = k * h
+    return {"Fz": 3200.0 + 600.0 * np.sin(11.0 * t), "V": 30.0 - 9.0 * t, "Tb": 500.0 + 400.0 * (np.sin(40.0 * t) > 0)}
+
+
+def run(tire, first, count, inputs=abs_like_inputs, h=1e-3):
+    rows = []
+    for k in range(first, first + count):
+        tire.set_inputs(**inputs(k, h))
+        tire.step(h)
+        rows.append(tire.get(*OUTPUTS))
+    return rows
+
+
+def test_state_round_trip_is_bit_identical(fmu_path):
+    with TireFMU(fmu_path, integrated(fmu_path, V=30.0, omega=30.0 / 0.267)) as tire:
+        run(tire, 0, 50)
+        state = tire.fmu.getFMUstate()
+        saved_time = tire.time
+        first = run(tire, 50, 100)
+        tire.fmu.setFMUstate(state)
+        tire.time = saved_time
+        again = run(tire, 50, 100)
+        assert first == again  # bit for bit
+        # The state is reusable: set it a second time.
+        tire.fmu.setFMUstate(state)
+        tire.time = saved_time
+        assert run(tire, 50, 10) == first[:10]
+        tire.fmu.freeFMUstate(state)
+
+
+def serialized_state(fmu_path, steps=40):
+    with TireFMU(fmu_path, integrated(fmu_path), name="source") as tire:
+        run(tire, 0, steps)
+        state = tire.fmu.getFMUstate()
+        data = tire.fmu.serializeFMUstate(state)
+        tire.fmu.freeFMUstate(state)
+        expected = run(tire, steps, 60)
+    return data, expected
+
+
+def test_serialized_state_restores_into_another_instance(fmu_path):
+    data, expected = serialized_state(fmu_path)
+    assert data[:4] == b"BCST"
+    with TireFMU(fmu_path, name="target") as other:  # even with other start values
+        state = other.fmu.deSerializeFMUstate(data)
+        other.fmu.setFMUstate(state)
+        other.time = 40e-3
+        assert run(other, 40, 60) == expected
+        other.fmu.freeFMUstate(state)
+
+
+def with_crc(body):
+    return body + struct.pack("<I", zlib.crc32(body) & 0xFFFFFFFF)
+
+
+def corrupted_buffers(data):
+    body = data[:-4]
+    guid = data[8:46]
+    foreign = b"{00000000-1111-2222-3333-444444444444}"
+    assert len(foreign) == len(guid)
+    flipped_payload = bytearray(data)
+    flipped_payload[80] ^= 0x40
+    flipped_header = bytearray(data)
+    flipped_header[50] ^= 0x01
+    return {
+        "truncated": (data[: len(data) // 2], "length mismatch"),
+        "truncated to the header": (data[:20], "shorter than any"),
+        "flipped payload byte": (bytes(flipped_payload), "checksum mismatch"),
+        "flipped length byte": (bytes(flipped_header), "length mismatch"),
+        "foreign GUID": (with_crc(body[:8] + foreign + body[46:]), "another FMU"),
+        "wrong version": (with_crc(body[:4] + struct.pack("<I", 99) + body[8:]), "format version 99"),
+        "zero length": (b"", "shorter than any"),
+        "not a state": (b"x" * len(data), "magic"),
+    }
+
+
+@pytest.mark.parametrize("case", list(corrupted_buffers(b"\0" * 200)))
+def test_corrupted_buffers_are_rejected_and_nothing_is_lost(fmu_path, case):
+    data, _ = serialized_state(fmu_path)
+    buffer, reason = corrupted_buffers(data)[case]
+    with TireFMU(fmu_path, name="victim") as tire, TireFMU(fmu_path, name="control") as control:
+        run(tire, 0, 10)
+        run(control, 0, 10)
+        tire.messages.clear()
+        with pytest.raises(FMICallException):
+            tire.fmu.deSerializeFMUstate(buffer)
+        assert any(reason in m for _, _, m in tire.messages), tire.messages
+        # The instance is untouched and keeps working.
+        assert run(tire, 10, 20) == run(control, 10, 20)
+
+
+def test_reset_then_second_experiment_equals_a_fresh_instance(fmu_path):
+    values = integrated(fmu_path, Fz=3500.0)
+    with TireFMU(fmu_path, values, name="reused") as reused:
+        run(reused, 0, 80)
+        reused.restart(values)
+        second = run(reused, 0, 80)
+    with TireFMU(fmu_path, values, name="fresh") as fresh:
+        assert run(fresh, 0, 80) == second
+
+
+def stop_with_steps(fmu_path, steps):
+    """A braking run with inputs that change with time, held over each step."""
+    with TireFMU(fmu_path, integrated(fmu_path, V=20.0, omega=20.0 / 0.267)) as tire:
+        t = 0.0
+        for h in steps:
+            tire.set_inputs(Fz=3000.0 + 2000.0 * t, V=20.0 - 10.0 * t, Tb=1500.0 * t)
+            tire.step(h)
+            t += h
+        return tire.get("omegaWheel")
+
+
+def test_random_step_sizes_converge_to_the_fine_result(fmu_path):
+    duration = 0.4
+    fine = stop_with_steps(fmu_path, [1e-4] * int(duration / 1e-4))
+    errors = []
+    rng = random.Random(7)
+    for h_max in (0.02, 0.005, 0.00125):
+        steps, total = [], 0.0
+        while total < duration - 1e-12:
+            h = min(rng.uniform(0.1 * h_max, h_max), duration - total)
+            steps.append(h)
+            total += h
+        errors.append(abs(stop_with_steps(fmu_path, steps) - fine))
+    print("error of ω(0.4 s) against h_max = 20, 5, 1.25 ms:", errors)
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 0.01 * abs(fine)
+    # The extremes of the declared range work too.
+    with TireFMU(fmu_path) as tire:
+        tire.step(1e-6)
+        tire.step(1.0)
+        assert np.isfinite(tire.get("Fx"))
+
+
+def brake_ramp(fmu_path, h, interpolate, rate=4000.0, duration=0.2):
+    with TireFMU(fmu_path, integrated(fmu_path, V=25.0, omega=25.0 / 0.267)) as tire:
+        history = []
+        for k in range(int(round(duration / h))):
+            tire.set_inputs(Tb=rate * k * h)
+            if interpolate:
+                tire.fmu.setRealInputDerivatives([tire.vr("Tb")], [1], [rate])
+            tire.step(h)
+            history.append(tire.get("omegaWheel"))
+        return np.array(history)
+
+
+def test_input_derivatives_follow_a_ramp_better_than_holding(fmu_path):
+    fine = brake_ramp(fmu_path, 1e-4, interpolate=False)[99::100]  # every 10 ms
+    held = brake_ramp(fmu_path, 1e-2, interpolate=False)
+    ramped = brake_ramp(fmu_path, 1e-2, interpolate=True)
+    held_error = np.max(np.abs(held - fine))
+    ramp_error = np.max(np.abs(ramped - fine))
+    assert ramp_error < 0.2 * held_error, (ramp_error, held_error)
+
+
+def test_input_derivatives_reject_what_they_cannot_do(fmu_path):
+    with TireFMU(fmu_path) as tire:
+        with pytest.raises(FMICallException):
+            tire.fmu.setRealInputDerivatives([tire.vr("Tb")], [2], [1.0])
+        with pytest.raises(FMICallException):
+            tire.fmu.setRealInputDerivatives([tire.vr("tire.R0")], [1], [1.0])
+        with pytest.raises(FMICallException):
+            tire.fmu.setRealInputDerivatives([tire.vr("Fx")], [1], [1.0])
+        assert any("only order 1" in m for _, _, m in tire.messages)
+        tire.step(1e-3)
+
+
+def test_status_functions(fmu_path):
+    with TireFMU(fmu_path) as tire:
+        tire.step(1e-3)
+        tire.step(2e-3)
+        assert tire.fmu.getRealStatus(2) == pytest.approx(3e-3)  # fmi2LastSuccessfulTime
+        assert tire.fmu.getBooleanStatus(3) is False  # fmi2Terminated
+        with pytest.raises(FMICallException):
+            tire.fmu.getStatus(0)  # fmi2DoStepStatus: nothing pending → fmi2Discard
+        with pytest.raises(FMICallException):
+            tire.fmu.cancelStep()
+
+
+def per_wheel_inputs(load):
+    return lambda k, h=1e-3: {"Fz": load * (1.0 + 0.1 * np.sin(7.0 * k * h)), "V": 25.0, "Tb": 300.0 + 100.0 * np.sin(30.0 * k * h)}
+
+
+def test_four_threads_equal_a_serial_run(fmu_path):
+    loads = [4200.0, 4100.0, 2600.0, 2500.0]
+    values = integrated(fmu_path, V=25.0, omega=25.0 / 0.267)
+    serial = []
+    for load in loads:
+        with TireFMU(fmu_path, values, name=f"serial{load}") as tire:
+            serial.append(run(tire, 0, 300, per_wheel_inputs(load)))
+    threaded = [None] * 4
+    tires = [TireFMU(fmu_path, values, name=f"thread{i}") for i in range(4)]
+
+    def work(i):
+        threaded[i] = run(tires[i], 0, 300, per_wheel_inputs(loads[i]))
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for t in tires:
+        t.close()
+    assert threaded == serial
+
+
+def test_libcosim_four_wheels_equal_single_instance_runs(fmu_path):
+    pytest.importorskip("libcosimpy")
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    wheels = {"FL": 4200.0, "FR": 4100.0, "RL": 2600.0, "RR": 2500.0}  # braking front/rear split
+    step_ns, steps = 1_000_000, 150
+    execution = CosimExecution.from_step_size(step_size=step_ns)
+    index = {w: execution.add_local_slave(local_slave=CosimLocalSlave(fmu_path=fmu_path, instance_name=w)) for w in wheels}
+    override = CosimManipulator.create_override()
+    execution.add_manipulator(manipulator=override)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    probe = TireFMU(fmu_path, name="probe")
+    vr = {n: probe.vr(n) for n in ["Fz", "V", "Tb"] + OUTPUTS}
+    probe.close()
+    references = {w: TireFMU(fmu_path, name=f"ref{w}") for w in wheels}
+    for k in range(steps):
+        h = ((k + 1) * step_ns) / 1e9 - (k * step_ns) / 1e9
+        for w, load in wheels.items():
+            inputs = per_wheel_inputs(load)(k)
+            override.slave_real_values(index[w], [vr[n] for n in inputs], [float(v) for v in inputs.values()])
+            references[w].set_inputs(**inputs)
+            references[w].step(h)
+        assert execution.step()
+        for w in wheels:
+            got = observer.last_real_values(index[w], [vr[n] for n in OUTPUTS])
+            want = references[w].get(*OUTPUTS)
+            for name, a, b in zip(OUTPUTS, got, want):
+                assert a == pytest.approx(b, rel=1e-12, abs=1e-12), f"{w} step {k} {name}"
+    front = observer.last_real_values(index["FL"], [vr["Fx"]])[0]
+    rear = observer.last_real_values(index["RR"], [vr["Fx"]])[0]
+    assert front != rear  # the load split matters
+    for r in references.values():
+        r.close()
