@@ -171,7 +171,7 @@
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="tread.n" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Number of tread elements in the contact">
-      <Integer min="4" max="2000" start="60"/>
+      <Integer min="4" max="2000" start="40"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="contact.kinematics" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Speed of the tread base in the contact">

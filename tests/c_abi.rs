@@ -165,7 +165,7 @@ fn wrong_value_references_are_errors() {
             "a Real reference asked as Integer"
         );
         assert_eq!((api.fmi2GetInteger)(i.c, &vr("tread.n"), 1, &mut n), OK);
-        assert_eq!(n, 60);
+        assert_eq!(n, 40, "the start value of tread.n");
         let mut s = null();
         assert_eq!((api.fmi2GetString)(i.c, &1, 1, &mut s), ERROR);
         // Outputs cannot be set.

@@ -233,7 +233,10 @@ fn transient_converges_to_the_steady_distribution() {
         (fx / reference.totals.longitudinal_force_n - 1.0).abs() < 0.002,
         "{fx}"
     );
-    assert!((m.report().breakaway_x_m - reference.totals.breakaway_x_m).abs() < 2.0 * 0.156 / 60.0);
+    assert!(
+        (m.report().breakaway_x_m - reference.totals.breakaway_x_m).abs()
+            < 2.0 * 0.156 / p.element_count as f64
+    );
     // Stress along the contact, away from the kink at C, within 1 % of the peak stress.
     let peak = reference
         .stress_pa

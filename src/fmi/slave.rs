@@ -45,59 +45,67 @@ impl LogFilter {
     }
 }
 
-/// The contact outputs of one communication point.
+/// The `contact.*` samples of one communication point.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Outputs {
-    report: ContactReport,
-    profile_x_m: [f64; PROFILE_POINTS],
-    profile: [ProfilePoint; PROFILE_POINTS],
+struct Profile {
+    x_m: [f64; PROFILE_POINTS],
+    points: [ProfilePoint; PROFILE_POINTS],
 }
 
-impl Outputs {
-    fn of(model: &ContactModel) -> Outputs {
+impl Profile {
+    fn of(model: &ContactModel) -> Profile {
         let a = model.contact().half_length_m;
-        let mut profile_x_m = [0.0; PROFILE_POINTS];
-        let mut profile = [ProfilePoint::default(); PROFILE_POINTS];
+        let mut x_m = [0.0; PROFILE_POINTS];
+        let mut points = [ProfilePoint::default(); PROFILE_POINTS];
         let last = (PROFILE_POINTS - 1) as f64;
         for i in 0..PROFILE_POINTS {
             // i = 0 is the +a edge: x = a·(1 − 2i/40).
-            let x = a * (1.0 - 2.0 * i as f64 / last);
-            profile_x_m[i] = x;
-            profile[i] = model.profile_at(x);
+            x_m[i] = a * (1.0 - 2.0 * i as f64 / last);
+            points[i] = model.profile_at(x_m[i]);
         }
-        Outputs {
-            report: model.report(),
-            profile_x_m,
-            profile,
-        }
+        Profile { x_m, points }
     }
+}
 
-    fn real(&self, v: RealVariable) -> Option<f64> {
+/// The outputs of one communication point, each part computed when first asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Outputs {
+    report: Option<ContactReport>,
+    profile: Option<Profile>,
+}
+
+impl Outputs {
+    fn real(&mut self, model: &ContactModel, v: RealVariable) -> Option<f64> {
         use RealVariable::*;
-        let r = &self.report;
+        let profile = |o: &mut Outputs| *o.profile.get_or_insert_with(|| Profile::of(model));
         Some(match v {
-            Fx => r.longitudinal_force_n,
-            Mu => r.friction_coefficient,
-            Slip => r.slip,
-            Lambda0 => r.centre_slip,
-            OmegaWheel => r.wheel_speed_rad_per_s,
-            OmegaDot => r.wheel_acceleration_rad_per_s2,
-            DR => r.deflection_m,
-            Lc => r.contact_length_m,
-            H => r.loaded_radius_m,
-            Re => r.free_rolling_radius_m,
-            PMax => r.peak_pressure_pa,
-            XC => r.breakaway_x_m,
-            AdhesionFraction => r.adhesion_fraction,
-            VSlideMax => r.max_sliding_speed_m_per_s,
-            FrictionPower => r.friction_power_w,
-            ContactX(i) => self.profile_x_m[i],
-            ContactP(i) => self.profile[i].pressure_pa,
-            ContactVSlip(i) => self.profile[i].slip_speed_m_per_s,
-            ContactVSlide(i) => self.profile[i].sliding_speed_m_per_s,
-            ContactMu(i) => self.profile[i].available_mu,
-            ContactTau(i) => self.profile[i].stress_pa,
-            _ => return None,
+            ContactX(i) => profile(self).x_m[i],
+            ContactP(i) => profile(self).points[i].pressure_pa,
+            ContactVSlip(i) => profile(self).points[i].slip_speed_m_per_s,
+            ContactVSlide(i) => profile(self).points[i].sliding_speed_m_per_s,
+            ContactMu(i) => profile(self).points[i].available_mu,
+            ContactTau(i) => profile(self).points[i].stress_pa,
+            scalar => {
+                let r = self.report.get_or_insert_with(|| model.report());
+                match scalar {
+                    Fx => r.longitudinal_force_n,
+                    Mu => r.friction_coefficient,
+                    Slip => r.slip,
+                    Lambda0 => r.centre_slip,
+                    OmegaWheel => r.wheel_speed_rad_per_s,
+                    OmegaDot => r.wheel_acceleration_rad_per_s2,
+                    DR => r.deflection_m,
+                    Lc => r.contact_length_m,
+                    H => r.loaded_radius_m,
+                    Re => r.free_rolling_radius_m,
+                    PMax => r.peak_pressure_pa,
+                    XC => r.breakaway_x_m,
+                    AdhesionFraction => r.adhesion_fraction,
+                    VSlideMax => r.max_sliding_speed_m_per_s,
+                    FrictionPower => r.friction_power_w,
+                    _ => return None,
+                }
+            }
         })
     }
 }
@@ -216,7 +224,8 @@ impl Slave {
             )));
         }
         if let Some(stop) = stop_time_s {
-            if !(stop >= start_time_s) {
+            let ordered = stop >= start_time_s; // false for NaN too
+            if !ordered {
                 return Err(Failure::error(format!(
                     "fmi2SetupExperiment: stopTime = {stop} must not be before startTime = {start_time_s}"
                 )));
@@ -273,23 +282,26 @@ impl Slave {
         Ok(Status::Ok)
     }
 
-    /// The current outputs; during initialization they come from a model of the current values.
-    fn outputs(&mut self) -> FmiResult<&Outputs> {
+    /// An output now; during initialization it comes from a model of the current values.
+    fn output(&mut self, v: RealVariable) -> FmiResult<Option<f64>> {
         if self.model.is_none() {
             self.model = Some(self.build_model("fmi2GetReal")?);
         }
         let model = self.model.as_ref().expect("built above");
-        Ok(self.outputs.get_or_insert_with(|| Outputs::of(model)))
+        Ok(self
+            .outputs
+            .get_or_insert_with(Outputs::default)
+            .real(model, v))
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = real_variable(*vr).ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?;
-            *value = match self.settings.clone().real_mut(info.variable) {
+            let mut settings = self.settings;
+            *value = match settings.real_mut(info.variable) {
                 Some(slot) => *slot,
                 None => self
-                    .outputs()?
-                    .real(info.variable)
+                    .output(info.variable)?
                     .ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?,
             };
         }
@@ -300,9 +312,8 @@ impl Slave {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = integer_variable(*vr)
                 .ok_or_else(|| unknown("fmi2GetInteger", "Integer or Enumeration", *vr))?;
-            *value = *self
-                .settings
-                .clone()
+            let mut settings = self.settings;
+            *value = *settings
                 .integer_mut(info.variable)
                 .expect("every Integer is a parameter");
         }
@@ -313,9 +324,8 @@ impl Slave {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info =
                 boolean_variable(*vr).ok_or_else(|| unknown("fmi2GetBoolean", "Boolean", *vr))?;
-            *value = *self
-                .settings
-                .clone()
+            let mut settings = self.settings;
+            *value = *settings
                 .boolean_mut(info.variable)
                 .expect("every Boolean is a parameter");
         }
@@ -483,13 +493,15 @@ impl Slave {
 
     pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> FmiResult {
         const F: &str = "fmi2DoStep";
-        if !(step_s > 0.0) || !step_s.is_finite() {
+        let positive = step_s > 0.0 && step_s.is_finite();
+        if !positive {
             return Err(Failure::error(format!(
                 "{F}: communicationStepSize = {step_s} must be > 0 and finite"
             )));
         }
         let tolerance = TIME_TOLERANCE * self.time_s.abs().max(1.0) + 1e-6 * step_s;
-        if !((communication_point_s - self.time_s).abs() <= tolerance) {
+        let on_time = (communication_point_s - self.time_s).abs() <= tolerance; // false for NaN
+        if !on_time {
             return Err(Failure::error(format!(
                 "{F}: currentCommunicationPoint = {communication_point_s} s does not match the FMU time {} s",
                 self.time_s

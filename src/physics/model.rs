@@ -23,10 +23,10 @@ pub struct ModelParams {
 }
 
 /// Default N: within 0.5 % of a 10× finer solution in the Table 6 case (see the README).
-pub const DEFAULT_ELEMENT_COUNT: usize = 60;
+pub const DEFAULT_ELEMENT_COUNT: usize = 40;
 /// Pressure limit of the limited shape when it is chosen without one [Pa].
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
-/// Longest substep: keeps Eq. 19's frozen coefficients and input ramps accurate [s].
+/// Longest substep of an integrated wheel or a ramped input [s].
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
 const SUBSTEPS_PER_RADIAN: f64 = 5.0;
@@ -445,7 +445,7 @@ impl ContactModel {
             };
             self.orient(omega);
             let remaining = dt - elapsed;
-            let max_substep = self.max_substep(&contact);
+            let max_substep = self.max_substep(&contact, end != start);
             let slots_per_s = if contact.is_loaded() {
                 xi_rate(&contact, self.direction * omega) / self.tread.spacing()
             } else {
@@ -527,17 +527,26 @@ impl ContactModel {
         }
     }
 
-    fn max_substep(&self, contact: &Contact) -> f64 {
+    /// The longest substep: element moves are limited to one slot anyway; inputs that ramp
+    /// need time resolution, and an integrated wheel needs it for its torsional mode.
+    fn max_substep(&self, contact: &Contact, ramped: bool) -> f64 {
         let p = &self.params;
-        if p.wheel.mode == WheelMode::Prescribed || !contact.is_loaded() {
-            return MAX_SUBSTEP_S;
+        match (p.wheel.mode, contact.is_loaded()) {
+            (WheelMode::Prescribed, _) if !ramped => f64::INFINITY,
+            (WheelMode::Integrated, true) => {
+                // Wheel inertia on the sticking tread's torsional spring Kx·wc·lc·h².
+                let h = contact.loaded_radius_m;
+                let stiffness = p.tread_stiffness_n_per_m3
+                    * contact.width_m
+                    * 2.0
+                    * contact.half_length_m
+                    * h
+                    * h;
+                let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
+                MAX_SUBSTEP_S.min(1.0 / (SUBSTEPS_PER_RADIAN * natural))
+            }
+            _ => MAX_SUBSTEP_S,
         }
-        // Wheel inertia on the sticking tread's torsional spring Kx·wc·lc·h².
-        let h = contact.loaded_radius_m;
-        let stiffness =
-            p.tread_stiffness_n_per_m3 * contact.width_m * 2.0 * contact.half_length_m * h * h;
-        let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
-        MAX_SUBSTEP_S.min(1.0 / (SUBSTEPS_PER_RADIAN * natural))
     }
 
     /// Puts the tread in the steady state of the current inputs and spin.
@@ -553,7 +562,7 @@ impl ContactModel {
         let speed = self.direction * self.inputs.speed_m_per_s;
         let slots_per_s = xi_rate(&contact, omega) / self.tread.spacing();
         if slots_per_s > 0.0 {
-            let max_substep = self.max_substep(&contact);
+            let max_substep = self.max_substep(&contact, false);
             self.tread.march_steady(
                 &contact,
                 p.kinematics,

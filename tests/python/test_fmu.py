@@ -55,9 +55,10 @@ def test_stepping_matches_the_physics_core_steady_solver(fmu_path, steady_refere
             tire.step(1e-3)
         fx = tire.get("Fx")
         outputs = {name: tire.get(name) for name in output_names(fmu_path)}
+        elements = tire.fmu.getInteger([tire.vr("tread.n")])[0]
     assert fx == pytest.approx(reference["Fx"], rel=1e-3)
     assert outputs["mu"] == pytest.approx(reference["mu"], rel=1e-3)
-    assert outputs["xC"] == pytest.approx(reference["xC"], abs=2 * 0.156 / 60)
+    assert outputs["xC"] == pytest.approx(reference["xC"], abs=2 * 0.156 / elements)
     assert outputs["lambda0"] == pytest.approx(0.15, abs=1e-12)
     assert all(math.isfinite(v) for v in outputs.values())
     # The sampled distributions follow the steady ones.
