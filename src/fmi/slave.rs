@@ -11,7 +11,7 @@ use super::settings::Settings;
 use super::snapshot::Snapshot;
 use super::state::MachineState;
 use super::status::{Category, Failure, FmiResult, Status};
-use crate::physics::{ContactModel, ContactReport, Inputs, ProfilePoint, Start};
+use crate::physics::{ContactError, ContactModel, ContactReport, Inputs, ProfilePoint, Start};
 
 /// Number of sample points of each `contact.*` array.
 pub const PROFILE_POINTS: usize = 41;
@@ -137,6 +137,11 @@ const NO_RATES: Inputs = Inputs {
     brake_torque_nm: 0.0,
 };
 
+/// Test builds only (`--features panic-probe`): setting this reference panics, to show that
+/// a panic inside an export becomes fmi2Fatal and a log line. Production builds have no trigger.
+#[cfg(feature = "panic-probe")]
+pub const PANIC_PROBE_VALUE_REFERENCE: u32 = 0xDEAD;
+
 /// Relative tolerance on the communication point, for masters that compute it as t0 + n·h.
 const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -259,7 +264,8 @@ impl Slave {
         };
         ContactModel::new(self.settings.model_params(), &self.settings.inputs, start).map_err(|e| {
             Failure::error(format!(
-                "{function}: the parameters and initial inputs describe no contact: {e}"
+                "{function}: {} describe no contact: {e}",
+                culprits(&e)
             ))
         })
     }
@@ -409,6 +415,10 @@ impl Slave {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
         const F: &str = "fmi2SetReal";
+        #[cfg(feature = "panic-probe")]
+        if vrs.contains(&PANIC_PROBE_VALUE_REFERENCE) {
+            panic!("panic probe: value reference {PANIC_PROBE_VALUE_REFERENCE}");
+        }
         let mut candidate = self.settings;
         for (vr, value) in vrs.iter().zip(values) {
             let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
@@ -592,6 +602,20 @@ impl Slave {
         self.model.clone_from(&snapshot.model);
         self.outputs = None;
         Ok(Status::Ok)
+    }
+}
+
+/// The variables a failed contact is to be blamed on.
+fn culprits(e: &ContactError) -> String {
+    match e {
+        ContactError::NonFinite { quantity, .. } | ContactError::OutOfRange { quantity, .. } => {
+            format!("the value of {quantity}")
+        }
+        ContactError::NoInflation { .. } => "pa and tire.po".into(),
+        ContactError::DeflectionExceedsRadius { .. } => {
+            "tire.C1, tire.C2 and tire.R0 with Fz and pa".into()
+        }
+        ContactError::NoContactLength { .. } => "tire.A, tire.B and tire.R0 (Eq. 3)".into(),
     }
 }
 

@@ -5,7 +5,7 @@ use super::friction::FrictionParams;
 use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::pressure::PressureShape;
-use super::tread::{Sweep, TreadElement, TreadLaw, TreadState};
+use super::tread::{Integrals, Sweep, TreadElement, TreadLaw, TreadState};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
@@ -453,10 +453,10 @@ impl ContactModel {
             };
             let speed = self.direction * inputs.speed_m_per_s;
             let substep;
-            let stress_integral = if !contact.is_loaded() {
+            let integrals = if !contact.is_loaded() {
                 self.tread.unload();
                 substep = remaining.min(max_substep);
-                0.0
+                Integrals::default()
             } else if slots_per_s * self.tread.len() as f64 * MIN_TRANSIT_S > 1.0 {
                 // The tread crosses the contact within MIN_TRANSIT_S: it is steady already.
                 substep = remaining.min(max_substep);
@@ -468,7 +468,7 @@ impl ContactModel {
                     slots_per_s,
                     max_substep,
                 );
-                self.tread.stress_integral(law.stiffness_n_per_m3)
+                self.tread.integrals(&contact, law.stiffness_n_per_m3)
             } else {
                 let to_boundary = if slots_per_s > 0.0 {
                     (1.0 - self.tread.phase()) / slots_per_s
@@ -494,7 +494,7 @@ impl ContactModel {
                 };
                 self.tread.sweep(&contact, p.kinematics, &law, sweep)
             };
-            let force = -self.direction * contact.width_m * stress_integral;
+            let force = self.direction * integrals.force_n(contact.load_n);
             self.wheel_speed_rad_per_s = match p.wheel.mode {
                 WheelMode::Prescribed => omega,
                 WheelMode::Integrated => wheel::spin(
@@ -578,11 +578,11 @@ impl ContactModel {
 
     /// Fx now [N].
     pub fn longitudinal_force_n(&self) -> f64 {
-        -self.direction
-            * self.contact.width_m
+        self.direction
             * self
                 .tread
-                .stress_integral(self.params.tread_stiffness_n_per_m3)
+                .integrals(&self.contact, self.params.tread_stiffness_n_per_m3)
+                .force_n(self.contact.load_n)
     }
 
     pub fn wheel_speed_rad_per_s(&self) -> f64 {

@@ -105,6 +105,25 @@ pub struct TreadState {
     nodes_for: Option<(Contact, Kinematics)>,
 }
 
+/// ∫τ dx and ∫p dx over the contact with the elements' quadrature [N/m].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Integrals {
+    pub stress_n_per_m: f64,
+    pub pressure_n_per_m: f64,
+}
+
+impl Integrals {
+    /// Fx in the travel frame: −wc·∫τ dx, with the quadrature scaled so that it carries
+    /// exactly Fz (wc·∫p dx = Fz). Each element holds |τ| ≤ μ·p, so |Fx| ≤ μ·Fz exactly.
+    pub fn force_n(&self, load_n: f64) -> f64 {
+        if self.pressure_n_per_m > 0.0 {
+            -load_n * self.stress_n_per_m / self.pressure_n_per_m
+        } else {
+            0.0
+        }
+    }
+}
+
 /// Where one substep takes the elements.
 #[derive(Debug, Clone, Copy)]
 pub struct Sweep {
@@ -222,25 +241,26 @@ impl TreadState {
         nodes[j] + phase * (nodes[j + 1] - nodes[j])
     }
 
-    /// Moves every element through one substep and returns ∫τ dx over the contact [N/m].
+    /// Moves every element through one substep; returns the quadratures at its end.
     pub fn sweep(
         &mut self,
         contact: &Contact,
         kinematics: Kinematics,
         law: &TreadLaw,
         sweep: Sweep,
-    ) -> f64 {
+    ) -> Integrals {
         self.refresh_nodes(contact, kinematics);
         let phase_start = self.phase;
-        let mut stress_integral = 0.0;
+        let mut sums = Integrals::default();
         for (j, element) in self.elements.iter_mut().enumerate() {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
             let slip_speed = sweep.speed_m_per_s - (x_start - x_end) / sweep.dt;
-            element.step(slip_speed, sweep.dt, contact.pressure.at(x_end), law);
-            stress_integral += law.stiffness_n_per_m3
-                * element.deformation_m
-                * (self.nodes_m[j] - self.nodes_m[j + 1]);
+            let pressure = contact.pressure.at(x_end);
+            element.step(slip_speed, sweep.dt, pressure, law);
+            let width = self.nodes_m[j] - self.nodes_m[j + 1];
+            sums.stress_n_per_m += law.stiffness_n_per_m3 * element.deformation_m * width;
+            sums.pressure_n_per_m += pressure * width;
         }
         if sweep.phase_end >= 1.0 {
             let last = self.elements.len() - 1;
@@ -250,7 +270,7 @@ impl TreadState {
         } else {
             self.phase = sweep.phase_end;
         }
-        stress_integral
+        sums
     }
 
     /// Width in x of the slot element j is in: its quadrature weight.
@@ -258,13 +278,16 @@ impl TreadState {
         self.nodes_m[j] - self.nodes_m[j + 1]
     }
 
-    /// ∫τ dx with the same quadrature as [`TreadState::sweep`], without moving anything.
-    pub fn stress_integral(&self, kx: f64) -> f64 {
-        self.elements
-            .iter()
-            .enumerate()
-            .map(|(j, e)| kx * e.deformation_m * self.slot_width(j))
-            .sum()
+    /// The quadratures of [`TreadState::sweep`] at the current positions, without moving.
+    pub fn integrals(&self, contact: &Contact, kx: f64) -> Integrals {
+        let mut sums = Integrals::default();
+        for (j, e) in self.elements.iter().enumerate() {
+            let width = self.slot_width(j);
+            let x = Self::position(&self.nodes_m, j, self.phase);
+            sums.stress_n_per_m += kx * e.deformation_m * width;
+            sums.pressure_n_per_m += contact.pressure.at(x) * width;
+        }
+        sums
     }
 
     /// Fills the contact with the steady state of these conditions: one element is marched

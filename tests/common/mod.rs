@@ -118,7 +118,11 @@ macro_rules! api {
         pub struct Api { _lib: libloading::Library, $(pub $name: $ty,)* }
         impl Api {
             pub fn load() -> Api {
-                let lib = unsafe { libloading::Library::new(library_path()) }.expect("dlopen BrakeContact.so");
+                Self::load_from(&library_path())
+            }
+
+            pub fn load_from(path: &std::path::Path) -> Api {
+                let lib = unsafe { libloading::Library::new(path) }.unwrap_or_else(|e| panic!("dlopen {}: {e}", path.display()));
                 unsafe {
                     $(let $name: $ty = *lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes()).expect(stringify!($name));)*
                     Api { _lib: lib, $($name,)* }
@@ -290,4 +294,26 @@ pub fn vr(name: &str) -> u32 {
     xml[start..start + xml[start..].find('"').unwrap()]
         .parse()
         .unwrap()
+}
+
+/// Every variable of the packaged description: (name, value reference, type element).
+pub fn variables() -> Vec<(String, u32, String)> {
+    let xml = packaged_description();
+    let mut out = Vec::new();
+    for chunk in xml.split("<ScalarVariable ").skip(1) {
+        let field = |key: &str| {
+            let k = format!("{key}=\"");
+            let start = chunk.find(&k).map(|i| i + k.len())?;
+            Some(chunk[start..start + chunk[start..].find('"')?].to_string())
+        };
+        let kind = ["Real", "Integer", "Boolean", "Enumeration", "String"]
+            .iter()
+            .find(|t| chunk.contains(&format!("<{t} ")) || chunk.contains(&format!("<{t}/>")))
+            .map(|t| t.to_string())
+            .unwrap_or_default();
+        if let (Some(name), Some(vr)) = (field("name"), field("valueReference")) {
+            out.push((name, vr.parse().unwrap(), kind));
+        }
+    }
+    out
 }

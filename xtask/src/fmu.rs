@@ -22,6 +22,31 @@ pub fn package() -> Result<PathBuf> {
     Ok(fmu)
 }
 
+/// The test-only build with `--features panic-probe`, in its own target directory so that it
+/// never mixes with the packaged library.
+pub fn panic_probe_library() -> Result<PathBuf> {
+    let target = root().join("target").join("panic-probe");
+    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .current_dir(root())
+        .args([
+            "build",
+            "--release",
+            "--lib",
+            "--package",
+            "brake-contact",
+            "--features",
+            "panic-probe",
+            "--target-dir",
+        ])
+        .arg(&target)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err("cargo build of the panic-probe library failed".into());
+    }
+    Ok(target.join("release").join("libbrake_contact.so"))
+}
+
 /// `cargo build --release --lib`, reading the cdylib path and the build script's OUT_DIR
 /// from cargo's JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {

@@ -82,14 +82,38 @@ fn demo(args: &[String]) -> Result {
 
 fn test() -> Result {
     let fmu = fmu::package()?;
+    let probe = fmu::panic_probe_library()?;
     run(cargo()
         .args(["test", "--workspace", "--release"])
-        .env("BRAKE_CONTACT_FMU", &fmu))?;
+        .env("BRAKE_CONTACT_FMU", &fmu)
+        .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe))?;
+    memcheck(&fmu)?;
     let python = python::venv()?;
     run(Command::new(python)
         .current_dir(root())
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("BRAKE_CONTACT_FMU", &fmu))
+}
+
+/// 1000 instantiate / step / state / free cycles through the C ABI under valgrind memcheck.
+fn memcheck(fmu: &Path) -> Result {
+    run(cargo().args(["build", "--release", "--example", "lifecycle"]))?;
+    let harness = root().join("target/release/examples/lifecycle");
+    // Natively first: the peak resident memory must not grow with the cycles.
+    run(Command::new(&harness)
+        .arg("1000")
+        .env("BRAKE_CONTACT_FMU", fmu))?;
+    run(Command::new("valgrind")
+        .args([
+            "--quiet",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--error-exitcode=3",
+        ])
+        .arg(&harness)
+        .args(["1000", "--no-rss-check"])
+        .env("BRAKE_CONTACT_FMU", fmu))
+    .map_err(|e| format!("{e} (valgrind memcheck; install valgrind if it is missing)"))
 }
 
 fn bench() -> Result {
