@@ -43,7 +43,6 @@ def test_exchanging_the_spin_chatters_at_low_speed_and_the_integrated_wheel_does
     exchanged = simulate_stop(fmu_path, dry, wheel="exchanged", **steady_brake)
     assert exchanged.chatter() > 0.05, "the exchanged wheel alternates step to step below 5 m/s"
     assert integrated.chatter() < 0.2 * exchanged.chatter()
-    # In the ABS stop too the exchanged wheel alternates more at the same step.
-    abs_integrated = simulate_stop(fmu_path, dry, mode="abs", step_s=0.01, start_speed=START)
-    abs_exchanged = simulate_stop(fmu_path, dry, mode="abs", wheel="exchanged", step_s=0.01, start_speed=START)
-    assert abs_exchanged.chatter() > abs_integrated.chatter()
+    # At 1 ms the exchange is still clean: the alternation comes from the long step.
+    fine = simulate_stop(fmu_path, dry, wheel="exchanged", **{**steady_brake, "step_s": 0.001})
+    assert fine.chatter() < 0.1 * exchanged.chatter()
