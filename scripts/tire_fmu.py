@@ -125,3 +125,16 @@ def enumeration_value(fmu_path, type_name, item):
                 if i.name == item:
                     return int(i.value)
     raise KeyError(f"{type_name}.{item}")
+
+
+def preset(fmu_path, name):
+    """A tire preset shipped in the FMU's resources/ (`name = value` lines) as start values."""
+    _, unzip_dir = _unpacked(str(fmu_path))
+    values = {}
+    with open(f"{unzip_dir}/resources/{name}.txt") as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line:
+                key, value = (part.strip() for part in line.split("=", 1))
+                values[key] = float(value)
+    return values

@@ -16,7 +16,12 @@ pub fn package() -> Result<PathBuf> {
     std::fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
     let fmu = target.join(format!("{MODEL_IDENTIFIER}.fmu"));
     let partial = target.join(format!("{MODEL_IDENTIFIER}.fmu.partial"));
-    write_zip(&partial, &description, &library)?;
+    let resources = target.join("resources");
+    if resources.exists() {
+        std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
+    }
+    crate::fit::write_presets(&resources)?;
+    write_zip(&partial, &description, &library, &resources)?;
     std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     eprintln!("xtask: packaged {}", fmu.display());
     Ok(fmu)
@@ -98,7 +103,7 @@ fn build() -> Result<(PathBuf, PathBuf)> {
     ))
 }
 
-fn write_zip(path: &Path, description: &Path, library: &Path) -> Result {
+fn write_zip(path: &Path, description: &Path, library: &Path, resources: &Path) -> Result {
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
@@ -110,9 +115,8 @@ fn write_zip(path: &Path, description: &Path, library: &Path) -> Result {
     };
     add("modelDescription.xml", description)?;
     add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library)?;
-    let resources = root().join("resources");
     if resources.is_dir() {
-        let mut entries: Vec<_> = std::fs::read_dir(&resources)
+        let mut entries: Vec<_> = std::fs::read_dir(resources)
             .map_err(|e| e.to_string())?
             .filter_map(|e| e.ok())
             .map(|e| e.path())

@@ -1,5 +1,6 @@
 //! `cargo xtask <task>`: the project's automation, in Rust (matklad's cargo-xtask style).
 
+mod fit;
 mod fmu;
 mod python;
 mod steady;
@@ -16,6 +17,8 @@ tasks:
   test             build the FMU, run cargo test and the pytest suite (what CI runs)
   bench            criterion benchmarks of the physics and of the C ABI
   steady [k=v ..]  print the steady solution for the Table 6 inputs as JSON
+  fit <csv> --R0 m [--po Pa] [--name N] [--out DIR] [--json]
+                   tire constants from footprint measurements (.ssv + name = value)
 ";
 
 type Result<T = ()> = std::result::Result<T, String>;
@@ -28,6 +31,7 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("bench") => bench(),
         Some("steady") => steady::print(&args[1..]),
+        Some("fit") => fit::command(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {

@@ -1,0 +1,714 @@
+//! `cargo xtask fit <measurements.csv> [--R0 m] [--po Pa] [--name NAME] [--out DIR]`:
+//! tire constants from footprint measurements, the way the paper obtains them.
+//!
+//! - C1, C2 of Eq. 2: linear least squares on dR² = C1·Fz + C2·Fz·dR/(pa + po), refined by
+//!   Gauss–Newton on the deflection residuals;
+//! - A, B of Eq. 4–5: k = sqrt((lc/2)² + (R0 − dR)²)/R0 from each row, then k = A − B·dR by
+//!   least squares (R0 given);
+//! - wc: the mean contact width.
+//!
+//! Every constant comes with its standard error; every row with its residuals. A data set
+//! whose rms deflection residual exceeds [`RMS_LIMIT_M`] gets a warning naming the worst rows
+//! and no parameter files. The files (an SSP `.ssv` parameter set and a `name = value` list for
+//! fmpy's start_values) are written together or not at all.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::Result;
+
+/// The model describes a tire when its deflections fit within this rms [m].
+pub const RMS_LIMIT_M: f64 = 1.0e-3;
+
+/// One measured footprint, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    pub line: usize,
+    pub pressure_pa: f64,
+    pub load_n: f64,
+    pub width_m: f64,
+    pub length_m: f64,
+    pub deflection_m: f64,
+}
+
+/// A fitted constant with its standard error.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    pub value: f64,
+    pub standard_error: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fit {
+    pub c1: Estimate,
+    pub c2: Estimate,
+    pub a: Estimate,
+    pub b: Estimate,
+    pub wc: Estimate,
+    pub free_radius_m: f64,
+    pub carcass_rigidity_pa: f64,
+    /// Per row: (line, deflection residual, length residual), model − measured [m].
+    pub residuals: Vec<(usize, f64, f64)>,
+    pub rms_deflection_m: f64,
+    pub max_deflection_m: f64,
+    pub rms_length_m: f64,
+    pub max_length_m: f64,
+}
+
+/// Column kinds, recognised by the start of the header name.
+const COLUMNS: [(&str, &[&str]); 5] = [
+    ("pressure", &["pressure", "pa"]),
+    ("load", &["load", "fz"]),
+    ("width", &["width", "wc"]),
+    ("length", &["length", "lc"]),
+    ("deflection", &["deflection", "dr"]),
+];
+
+fn unit_factor(column: &str, unit: &str) -> Option<f64> {
+    Some(match (column, unit) {
+        ("pressure", "bar") => 1e5,
+        ("pressure", "kPa") => 1e3,
+        ("pressure", "Pa") => 1.0,
+        ("load", "N") => 1.0,
+        ("load", "kN") => 1e3,
+        ("width" | "length" | "deflection", "mm") => 1e-3,
+        ("width" | "length" | "deflection", "m") => 1.0,
+        _ => return None,
+    })
+}
+
+/// Reads the measurements; the header must give every column with its unit, e.g.
+/// `pressure [bar],load [N],width [mm],length [mm],deflection [mm]`.
+pub fn read_csv(path: &Path) -> Result<Vec<Row>> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    parse_csv(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+pub fn parse_csv(text: &str) -> Result<Vec<Row>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header = reader
+        .headers()
+        .map_err(|e| format!("line 1: {e}"))?
+        .clone();
+    let mut index = [usize::MAX; 5];
+    let mut factor = [0.0; 5];
+    for (i, field) in header.iter().enumerate() {
+        let (name, unit) = match (field.find('['), field.find(']')) {
+            (Some(open), Some(close)) if close > open => (field[..open].trim().to_lowercase(), field[open + 1..close].trim()),
+            _ => return Err(format!("line 1: column {field:?} has no unit; write it as \"name [unit]\", e.g. \"load [N]\"")),
+        };
+        let Some(k) = COLUMNS
+            .iter()
+            .position(|(_, keys)| keys.iter().any(|key| name.starts_with(key)))
+        else {
+            return Err(format!("line 1: unknown column {field:?}; expected pressure, load, width, length, deflection"));
+        };
+        let kind = COLUMNS[k].0;
+        factor[k] = unit_factor(kind, unit).ok_or_else(|| {
+            format!("line 1: unit {unit:?} is not one for {kind} (SI or bar/kN/mm)")
+        })?;
+        index[k] = i;
+    }
+    if let Some(k) = index.iter().position(|&i| i == usize::MAX) {
+        return Err(format!("line 1: no {} column", COLUMNS[k].0));
+    }
+    let mut rows = Vec::new();
+    for (n, record) in reader.records().enumerate() {
+        let line = n + 2;
+        let record = record.map_err(|e| format!("line {line}: {e}"))?;
+        let mut v = [0.0; 5];
+        for k in 0..5 {
+            let raw = record
+                .get(index[k])
+                .ok_or_else(|| format!("line {line}: missing the {} value", COLUMNS[k].0))?;
+            let x: f64 = raw.parse().map_err(|_| {
+                format!(
+                    "line {line}: {} value {raw:?} is not a number",
+                    COLUMNS[k].0
+                )
+            })?;
+            if !(x.is_finite() && x > 0.0) {
+                return Err(format!(
+                    "line {line}: {} value {raw:?} must be positive",
+                    COLUMNS[k].0
+                ));
+            }
+            v[k] = x * factor[k];
+        }
+        rows.push(Row {
+            line,
+            pressure_pa: v[0],
+            load_n: v[1],
+            width_m: v[2],
+            length_m: v[3],
+            deflection_m: v[4],
+        });
+    }
+    if rows.len() < 3 {
+        return Err(format!("{} rows: the fit needs at least 3", rows.len()));
+    }
+    Ok(rows)
+}
+
+/// Eq. 2 and its derivatives with respect to C1 and C2.
+fn deflection(c1: f64, c2: f64, load: f64, stiffening: f64) -> (f64, f64, f64) {
+    let q = c2 * load / (2.0 * stiffening);
+    let root = (q * q + c1 * load).sqrt();
+    (
+        q + root,
+        load / (2.0 * root),
+        load / (2.0 * stiffening) * (1.0 + q / root),
+    )
+}
+
+/// Least squares of y ≈ X·β: the estimate and its standard errors (σ²·(XᵀX)⁻¹).
+fn least_squares(
+    x: &DMatrix<f64>,
+    y: &DVector<f64>,
+) -> Result<(DVector<f64>, DVector<f64>, DVector<f64>)> {
+    let (n, p) = x.shape();
+    let svd = x.clone().svd(true, true);
+    let beta = svd
+        .solve(y, 1e-14)
+        .map_err(|e| format!("least squares: {e}"))?;
+    let residual = y - x * &beta;
+    let dof = (n - p).max(1) as f64;
+    let sigma2 = residual.norm_squared() / dof;
+    let normal = (x.transpose() * x)
+        .try_inverse()
+        .ok_or("the fit is singular: the rows do not determine the constants")?;
+    let se = DVector::from_iterator(p, (0..p).map(|i| (sigma2 * normal[(i, i)]).sqrt()));
+    Ok((beta, se, residual))
+}
+
+pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result<Fit> {
+    let n = rows.len();
+    let stiffening = |r: &Row| r.pressure_pa + carcass_rigidity_pa;
+    // Eq. 2, linear form: dR² = C1·Fz + C2·Fz·dR/(pa + po).
+    let x = DMatrix::from_fn(n, 2, |i, j| {
+        let r = &rows[i];
+        if j == 0 {
+            r.load_n
+        } else {
+            r.load_n * r.deflection_m / stiffening(r)
+        }
+    });
+    let y = DVector::from_fn(n, |i, _| rows[i].deflection_m.powi(2));
+    let (start, _, _) = least_squares(&x, &y)?;
+    // Gauss–Newton on the deflection residuals.
+    let (mut c1, mut c2) = (start[0], start[1]);
+    let mut jacobian = DMatrix::zeros(n, 2);
+    let mut residual = DVector::zeros(n);
+    for _ in 0..50 {
+        for (i, r) in rows.iter().enumerate() {
+            let (d, d1, d2) = deflection(c1, c2, r.load_n, stiffening(r));
+            residual[i] = r.deflection_m - d;
+            jacobian[(i, 0)] = d1;
+            jacobian[(i, 1)] = d2;
+        }
+        let (step, _, _) = least_squares(&jacobian, &residual)?;
+        c1 += step[0];
+        c2 += step[1];
+        if step[0].abs() <= 1e-12 * c1.abs() && step[1].abs() <= 1e-12 * c2.abs().max(1e-12) {
+            break;
+        }
+    }
+    for (i, r) in rows.iter().enumerate() {
+        let (d, d1, d2) = deflection(c1, c2, r.load_n, stiffening(r));
+        residual[i] = r.deflection_m - d;
+        jacobian[(i, 0)] = d1;
+        jacobian[(i, 1)] = d2;
+    }
+    let (_, se_c, _) = least_squares(&jacobian, &residual)?;
+    // Eq. 4–5: k from each footprint, then k = A − B·dR.
+    let x = DMatrix::from_fn(
+        n,
+        2,
+        |i, j| if j == 0 { 1.0 } else { -rows[i].deflection_m },
+    );
+    let k = DVector::from_fn(n, |i, _| {
+        let r = &rows[i];
+        ((0.5 * r.length_m).powi(2) + (free_radius_m - r.deflection_m).powi(2)).sqrt()
+            / free_radius_m
+    });
+    let (ab, se_ab, _) = least_squares(&x, &k)?;
+    let widths: Vec<f64> = rows.iter().map(|r| r.width_m).collect();
+    let mean_width = widths.iter().sum::<f64>() / n as f64;
+    let sd = (widths.iter().map(|w| (w - mean_width).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+    let tire = brake_contact::physics::TireParams {
+        free_radius_m,
+        contact_width_m: mean_width,
+        deflection_c1_m2_per_n: c1,
+        deflection_c2_per_m: c2,
+        carcass_rigidity_pa,
+        length_coeff_a: ab[0],
+        length_coeff_b_per_m: ab[1],
+    };
+    let mut residuals = Vec::with_capacity(n);
+    for r in rows {
+        let d = tire
+            .deflection_m(r.load_n, r.pressure_pa)
+            .map_err(|e| format!("line {}: {e}", r.line))?;
+        let l = tire
+            .contact_length_m(r.deflection_m)
+            .map_err(|e| format!("line {}: {e}", r.line))?;
+        residuals.push((r.line, d - r.deflection_m, l - r.length_m));
+    }
+    let rms = |f: &dyn Fn(&(usize, f64, f64)) -> f64| {
+        (residuals.iter().map(|r| f(r).powi(2)).sum::<f64>() / n as f64).sqrt()
+    };
+    let max = |f: &dyn Fn(&(usize, f64, f64)) -> f64| {
+        residuals.iter().map(|r| f(r).abs()).fold(0.0, f64::max)
+    };
+    Ok(Fit {
+        c1: Estimate {
+            value: c1,
+            standard_error: se_c[0],
+        },
+        c2: Estimate {
+            value: c2,
+            standard_error: se_c[1],
+        },
+        a: Estimate {
+            value: ab[0],
+            standard_error: se_ab[0],
+        },
+        b: Estimate {
+            value: ab[1],
+            standard_error: se_ab[1],
+        },
+        wc: Estimate {
+            value: mean_width,
+            standard_error: sd / (n as f64).sqrt(),
+        },
+        free_radius_m,
+        carcass_rigidity_pa,
+        rms_deflection_m: rms(&|r| r.1),
+        max_deflection_m: max(&|r| r.1),
+        rms_length_m: rms(&|r| r.2),
+        max_length_m: max(&|r| r.2),
+        residuals,
+    })
+}
+
+impl Fit {
+    /// The fitted tire, as the physics core takes it.
+    pub fn tire(&self) -> brake_contact::physics::TireParams {
+        brake_contact::physics::TireParams {
+            free_radius_m: self.free_radius_m,
+            contact_width_m: self.wc.value,
+            deflection_c1_m2_per_n: self.c1.value,
+            deflection_c2_per_m: self.c2.value,
+            carcass_rigidity_pa: self.carcass_rigidity_pa,
+            length_coeff_a: self.a.value,
+            length_coeff_b_per_m: self.b.value,
+        }
+    }
+
+    /// (FMU variable, SI value, unit) of the parameter set.
+    pub fn parameters(&self) -> [(&'static str, f64, &'static str); 7] {
+        [
+            ("tire.R0", self.free_radius_m, "m"),
+            ("tire.wc", self.wc.value, "m"),
+            ("tire.C1", self.c1.value, "m2/N"),
+            ("tire.C2", self.c2.value, "1/m"),
+            ("tire.po", self.carcass_rigidity_pa, "Pa"),
+            ("tire.A", self.a.value, "1"),
+            ("tire.B", self.b.value, "1/m"),
+        ]
+    }
+
+    pub fn report(&self) -> String {
+        let mut s = String::new();
+        let e = |x: &Estimate| format!("{:.6e} ± {:.2e}", x.value, x.standard_error);
+        let _ = writeln!(
+            s,
+            "tire.C1 = {} m²/N   ({:.5} ± {:.5} mm²/N)",
+            e(&self.c1),
+            self.c1.value * 1e6,
+            self.c1.standard_error * 1e6
+        );
+        let _ = writeln!(
+            s,
+            "tire.C2 = {} 1/m    ({:.5} ± {:.5} mm·bar/N)",
+            e(&self.c2),
+            self.c2.value / 100.0,
+            self.c2.standard_error / 100.0
+        );
+        let _ = writeln!(s, "tire.A  = {}", e(&self.a));
+        let _ = writeln!(s, "tire.B  = {} 1/m", e(&self.b));
+        let _ = writeln!(s, "tire.wc = {} m", e(&self.wc));
+        let _ = writeln!(
+            s,
+            "tire.R0 = {} m (given), tire.po = {} Pa (given)",
+            self.free_radius_m, self.carcass_rigidity_pa
+        );
+        let _ = writeln!(
+            s,
+            "\nline   dR residual [mm]   lc residual [mm]   (model − measured)"
+        );
+        for (line, d, l) in &self.residuals {
+            let _ = writeln!(s, "{line:4}   {:16.3}   {:16.3}", d * 1e3, l * 1e3);
+        }
+        let _ = writeln!(
+            s,
+            "\ndeflection: rms {:.3} mm, max {:.3} mm",
+            self.rms_deflection_m * 1e3,
+            self.max_deflection_m * 1e3
+        );
+        let _ = writeln!(
+            s,
+            "length:     rms {:.3} mm, max {:.3} mm",
+            self.rms_length_m * 1e3,
+            self.max_length_m * 1e3
+        );
+        s
+    }
+
+    /// The rows with the largest deflection residuals, worst first.
+    pub fn worst_rows(&self, count: usize) -> Vec<(usize, f64)> {
+        let mut rows: Vec<(usize, f64)> = self.residuals.iter().map(|r| (r.0, r.1)).collect();
+        rows.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
+        rows.truncate(count);
+        rows
+    }
+
+    pub fn describes_the_data(&self) -> bool {
+        self.rms_deflection_m <= RMS_LIMIT_M
+    }
+
+    /// The parameter set in the SSP 1.0 parameter-values format.
+    pub fn ssv(&self, name: &str) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+        let _ = writeln!(
+            s,
+            r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="{name}">"#
+        );
+        let _ = writeln!(s, "  <ssv:Parameters>");
+        for (variable, value, unit) in self.parameters() {
+            let _ = writeln!(
+                s,
+                r#"    <ssv:Parameter name="{variable}"><ssv:Real value="{value:e}" unit="{unit}"/></ssv:Parameter>"#
+            );
+        }
+        let _ = writeln!(s, "  </ssv:Parameters>");
+        let _ = writeln!(s, "  <ssv:Units>");
+        for (unit, base) in [
+            ("m", r#"m="1""#),
+            ("m2/N", r#"kg="-1" m="1" s="2""#),
+            ("1/m", r#"m="-1""#),
+            ("Pa", r#"kg="1" m="-1" s="-2""#),
+            ("1", ""),
+        ] {
+            let _ = writeln!(
+                s,
+                r#"    <ssc:Unit name="{unit}"><ssc:BaseUnit {base}/></ssc:Unit>"#
+            );
+        }
+        let _ = writeln!(s, "  </ssv:Units>");
+        let _ = writeln!(s, "</ssv:ParameterSet>");
+        s
+    }
+
+    /// `name = value` lines, for fmpy's start_values.
+    pub fn listing(&self, name: &str) -> String {
+        let mut s = format!("# {name}: fitted by `cargo xtask fit`; SI units\n");
+        for (variable, value, unit) in self.parameters() {
+            let _ = writeln!(s, "{variable} = {value:e}  # {unit}");
+        }
+        s
+    }
+}
+
+/// Writes `<name>.ssv` and `<name>.txt` into `dir`, both or neither.
+pub fn write_parameter_files(fit: &Fit, dir: &Path, name: &str) -> Result<[PathBuf; 2]> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let targets = [
+        dir.join(format!("{name}.ssv")),
+        dir.join(format!("{name}.txt")),
+    ];
+    let contents = [fit.ssv(name), fit.listing(name)];
+    let partials: Vec<PathBuf> = targets
+        .iter()
+        .map(|t| PathBuf::from(format!("{}.partial", t.display())))
+        .collect();
+    let written: std::io::Result<()> = partials
+        .iter()
+        .zip(&contents)
+        .try_for_each(|(p, c)| std::fs::write(p, c));
+    if let Err(e) = written {
+        partials.iter().for_each(|p| drop(std::fs::remove_file(p)));
+        return Err(format!("{}: {e}", dir.display()));
+    }
+    for (p, t) in partials.iter().zip(&targets) {
+        std::fs::rename(p, t).map_err(|e| format!("{}: {e}", t.display()))?;
+    }
+    Ok(targets)
+}
+
+/// Fits every preset of `data/presets.csv` and writes its files into `dir` (for the FMU's
+/// resources/). A preset whose data the model cannot describe is an error.
+pub fn write_presets(dir: &Path) -> Result<Vec<PathBuf>> {
+    let data = crate::root().join("data");
+    let manifest = data.join("presets.csv");
+    let mut reader =
+        csv::Reader::from_path(&manifest).map_err(|e| format!("{}: {e}", manifest.display()))?;
+    let mut written = Vec::new();
+    for (n, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| format!("{}: line {}: {e}", manifest.display(), n + 2))?;
+        let field = |i: usize| {
+            record.get(i).ok_or_else(|| {
+                format!("{}: line {}: missing column {i}", manifest.display(), n + 2)
+            })
+        };
+        let name = field(0)?;
+        let radius: f64 = field(2)?
+            .parse()
+            .map_err(|e| format!("{}: line {}: {e}", manifest.display(), n + 2))?;
+        let rows = read_csv(&data.join(field(1)?))?;
+        let fit = fit(&rows, radius, 0.0)?;
+        if !fit.describes_the_data() {
+            return Err(format!(
+                "preset {name}: rms deflection residual {:.2} mm: not a usable preset",
+                fit.rms_deflection_m * 1e3
+            ));
+        }
+        written.extend(write_parameter_files(&fit, dir, name)?);
+    }
+    Ok(written)
+}
+
+/// The command line.
+pub fn command(args: &[String]) -> Result {
+    let mut csv = None;
+    let mut radius = None;
+    let mut po = 0.0;
+    let mut name = None;
+    let mut out = PathBuf::from(".");
+    let mut json = false;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |flag: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{flag} needs a value"))
+        };
+        match a.as_str() {
+            "--R0" => {
+                radius = Some(
+                    value("--R0")?
+                        .parse::<f64>()
+                        .map_err(|e| format!("--R0: {e}"))?,
+                )
+            }
+            "--po" => {
+                po = value("--po")?
+                    .parse::<f64>()
+                    .map_err(|e| format!("--po: {e}"))?
+            }
+            "--name" => name = Some(value("--name")?),
+            "--out" => out = PathBuf::from(value("--out")?),
+            "--json" => json = true,
+            other if csv.is_none() && !other.starts_with("--") => csv = Some(PathBuf::from(other)),
+            other => return Err(format!("unexpected argument {other:?}")),
+        }
+    }
+    let csv = csv.ok_or("usage: cargo xtask fit <measurements.csv> --R0 <m> [--po Pa] [--name NAME] [--out DIR] [--json]")?;
+    let radius =
+        radius.ok_or("--R0 <m>: the free radius is needed for the contact-length fit (Eq. 3)")?;
+    let name = name.unwrap_or_else(|| {
+        csv.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "tire".into())
+    });
+    let rows = read_csv(&csv)?;
+    let fit = fit(&rows, radius, po)?;
+    if json {
+        let tire = fit.tire();
+        let predicted: Vec<_> = rows
+            .iter()
+            .map(|r| {
+                let d = tire
+                    .deflection_m(r.load_n, r.pressure_pa)
+                    .unwrap_or(f64::NAN);
+                let l = tire.contact_length_m(d).unwrap_or(f64::NAN);
+                serde_json::json!({"pa": r.pressure_pa, "Fz": r.load_n, "dR": d, "lc": l})
+            })
+            .collect();
+        let parameters: serde_json::Map<_, _> = fit
+            .parameters()
+            .iter()
+            .map(|(n, v, _)| (n.to_string(), serde_json::json!(v)))
+            .collect();
+        println!(
+            "{}",
+            serde_json::json!({"parameters": parameters, "predicted": predicted, "rms_deflection_m": fit.rms_deflection_m})
+        );
+    } else {
+        print!("{}", fit.report());
+    }
+    if !fit.describes_the_data() {
+        let worst: Vec<String> = fit
+            .worst_rows(3)
+            .iter()
+            .map(|(line, d)| format!("line {line} ({:+.2} mm)", d * 1e3))
+            .collect();
+        return Err(format!(
+            "warning: the model does not describe these data: rms deflection residual {:.2} mm exceeds {:.1} mm; worst rows: {}. No parameter files were written.",
+            fit.rms_deflection_m * 1e3,
+            RMS_LIMIT_M * 1e3,
+            worst.join(", ")
+        ));
+    }
+    let [ssv, txt] = write_parameter_files(&fit, &out, &name)?;
+    eprintln!("xtask: wrote {} and {}", ssv.display(), txt.display());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    fn data(file: &str) -> Vec<Row> {
+        read_csv(&crate::root().join("data").join(file)).unwrap()
+    }
+
+    fn rms_with(rows: &[Row], c1: f64, c2: f64) -> f64 {
+        (rows
+            .iter()
+            .map(|r| (deflection(c1, c2, r.load_n, r.pressure_pa).0 - r.deflection_m).powi(2))
+            .sum::<f64>()
+            / rows.len() as f64)
+            .sqrt()
+    }
+
+    #[test]
+    fn table3_is_reproduced_and_near_the_printed_constants() {
+        let f = fit(&data("table3_155R13.csv"), 0.292, 0.0).unwrap();
+        assert!(f.rms_deflection_m < 0.2e-3, "rms {}", f.rms_deflection_m);
+        assert!(
+            (f.c1.value / 0.0495e-6 - 1.0).abs() < 0.10,
+            "C1 {}",
+            f.c1.value
+        );
+        assert!((f.c2.value / 1.19 - 1.0).abs() < 0.10, "C2 {}", f.c2.value);
+        assert!(f.describes_the_data());
+    }
+
+    #[test]
+    fn table2_fits_better_than_the_printed_145r13_constants() {
+        let rows = data("table2_145R13.csv");
+        let f = fit(&rows, 0.565_5 / 2.0, 0.0).unwrap();
+        let printed = rms_with(&rows, 0.027e-6, 1.1);
+        assert!(f.describes_the_data());
+        assert!(
+            f.rms_deflection_m < 0.25 * printed,
+            "fit {} vs printed {printed}",
+            f.rms_deflection_m
+        );
+    }
+
+    #[test]
+    fn synthetic_data_recover_the_constants_within_their_standard_errors() {
+        let template = data("table3_155R13.csv");
+        let (c1, c2) = (0.0495e-6, 1.19);
+        let noise = Normal::new(0.0, 0.2e-3).unwrap();
+        let seeds = 400;
+        let mut inside = [0usize; 2];
+        for seed in 0..seeds {
+            let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+            let rows: Vec<Row> = template
+                .iter()
+                .map(|r| Row {
+                    deflection_m: deflection(c1, c2, r.load_n, r.pressure_pa).0
+                        + noise.sample(&mut rng),
+                    ..*r
+                })
+                .collect();
+            let f = fit(&rows, 0.292, 0.0).unwrap();
+            inside[0] += ((f.c1.value - c1).abs() <= 1.96 * f.c1.standard_error) as usize;
+            inside[1] += ((f.c2.value - c2).abs() <= 1.96 * f.c2.standard_error) as usize;
+        }
+        for (name, count) in ["C1", "C2"].iter().zip(inside) {
+            let share = count as f64 / seeds as f64;
+            assert!(
+                (0.90..=0.99).contains(&share),
+                "{name}: {share} of the 95 % intervals hold the truth"
+            );
+        }
+    }
+
+    #[test]
+    fn data_the_model_cannot_describe_get_a_warning_and_no_files() {
+        let mut rows = data("table3_155R13.csv");
+        rows[3].deflection_m += 8e-3;
+        rows[7].deflection_m -= 6e-3;
+        let f = fit(&rows, 0.292, 0.0).unwrap();
+        assert!(!f.describes_the_data());
+        let worst = f.worst_rows(2);
+        assert!(
+            worst.iter().any(|(line, _)| *line == 5) || worst.iter().any(|(line, _)| *line == 9),
+            "{worst:?}"
+        );
+    }
+
+    #[test]
+    fn bad_files_name_the_line() {
+        let unitless = "pressure,load,width,length,deflection\n1.9,3000,99,170,26\n";
+        assert!(parse_csv(unitless).unwrap_err().contains("line 1"));
+        let bad_number = "pressure [bar],load [N],width [mm],length [mm],deflection [mm]\n1.9,3000,99,170,26\n1.9,abc,99,170,26\n2,3000,99,170,26\n";
+        let e = parse_csv(bad_number).unwrap_err();
+        assert!(e.contains("line 3") && e.contains("abc"), "{e}");
+        let short =
+            "pressure [bar],load [N],width [mm],length [mm],deflection [mm]\n1.9,3000,99,170\n";
+        assert!(parse_csv(short).unwrap_err().contains("line 2"));
+        let wrong_unit = "pressure [psi],load [N],width [mm],length [mm],deflection [mm]\n";
+        assert!(parse_csv(wrong_unit).unwrap_err().contains("psi"));
+    }
+
+    #[test]
+    fn si_and_paper_units_give_the_same_fit() {
+        let paper = data("table3_155R13.csv");
+        let mut si = String::from("pressure [Pa],load [kN],width [m],length [m],deflection [m]\n");
+        for r in &paper {
+            si += &format!(
+                "{},{},{},{},{}\n",
+                r.pressure_pa,
+                r.load_n / 1e3,
+                r.width_m,
+                r.length_m,
+                r.deflection_m
+            );
+        }
+        let a = fit(&paper, 0.292, 0.0).unwrap();
+        let b = fit(&parse_csv(&si).unwrap(), 0.292, 0.0).unwrap();
+        assert!(
+            (a.c1.value / b.c1.value - 1.0).abs() < 1e-9
+                && (a.b.value / b.b.value - 1.0).abs() < 1e-9
+        );
+    }
+
+    #[test]
+    fn parameter_files_are_written_together() {
+        let f = fit(&data("table3_155R13.csv"), 0.292, 0.0).unwrap();
+        let dir = std::env::temp_dir().join(format!("fit-test-{}", std::process::id()));
+        let [ssv, txt] = write_parameter_files(&f, &dir, "t3").unwrap();
+        let xml = std::fs::read_to_string(ssv).unwrap();
+        assert!(xml.contains(r#"<ssv:Parameter name="tire.C1"><ssv:Real value="#));
+        let list = std::fs::read_to_string(txt).unwrap();
+        assert!(
+            !xml.contains(" = ") && list.contains("tire.C1 = "),
+            "each file has its own content"
+        );
+        assert!(list.lines().any(|l| l.starts_with("tire.B = ")));
+        std::fs::remove_dir_all(dir).ok();
+    }
+}
