@@ -7,7 +7,6 @@
 //! Under valgrind the resident memory is valgrind's, so the RSS check is skipped there.
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use common::*;

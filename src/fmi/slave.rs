@@ -114,17 +114,11 @@ pub struct Slave {
     instance_name: String,
     sink: Box<dyn LogSink>,
     filter: LogFilter,
-    state: MachineState,
-    settings: Settings,
     resource_dir: Option<PathBuf>,
-    time_s: f64,
-    stop_time_s: Option<f64>,
-    /// Built at ExitInitializationMode (or on demand for outputs during initialization).
-    model: Option<ContactModel>,
+    /// Everything that makes up the instance's evolution: what an FMU state saves.
+    core: Snapshot,
     /// Outputs of the current communication point, computed when first asked for.
     outputs: Option<Outputs>,
-    /// d/dt of the inputs over the next step (fmi2SetRealInputDerivatives, order 1).
-    input_rates: Inputs,
     /// The model before a ramped step, to restore if the geometry fails inside it.
     rollback: Option<ContactModel>,
 }
@@ -159,20 +153,22 @@ impl Slave {
                 debug_logging: logging_on,
                 enabled: [true; 5],
             },
-            state: MachineState::Instantiated,
-            settings: Settings::from_start_values(),
             resource_dir,
-            time_s: 0.0,
-            stop_time_s: None,
-            model: None,
+            core: Snapshot {
+                state: MachineState::Instantiated,
+                settings: Settings::from_start_values(),
+                time_s: 0.0,
+                stop_time_s: None,
+                input_rates: NO_RATES,
+                model: None,
+            },
             outputs: None,
-            input_rates: NO_RATES,
             rollback: None,
         }
     }
 
     pub fn state(&self) -> MachineState {
-        self.state
+        self.core.state
     }
 
     pub fn instance_name(&self) -> &str {
@@ -200,7 +196,7 @@ impl Slave {
 
     /// After a panic or an unrecoverable fault nothing but FreeInstance makes sense.
     pub fn enter_fatal(&mut self) {
-        self.state = MachineState::Fatal;
+        self.core.state = MachineState::Fatal;
     }
 
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult {
@@ -236,33 +232,38 @@ impl Slave {
                 )));
             }
         }
-        self.time_s = start_time_s;
-        self.stop_time_s = stop_time_s;
+        self.core.time_s = start_time_s;
+        self.core.stop_time_s = stop_time_s;
         Ok(Status::Ok)
     }
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
-        self.state = MachineState::InitializationMode;
+        self.core.state = MachineState::InitializationMode;
         self.log(Status::Ok, Category::Events, "entered initialization mode");
         Ok(Status::Ok)
     }
 
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
         let model = self.build_model("fmi2ExitInitializationMode")?;
-        self.model = Some(model);
+        self.core.model = Some(model);
         self.outputs = None;
-        self.state = MachineState::StepComplete;
+        self.core.state = MachineState::StepComplete;
         self.log(Status::Ok, Category::Events, "initialized; stepping");
         Ok(Status::Ok)
     }
 
     fn build_model(&self, function: &str) -> FmiResult<ContactModel> {
-        let start = if self.settings.steady_start {
+        let start = if self.core.settings.steady_start {
             Start::Steady
         } else {
             Start::Undeformed
         };
-        ContactModel::new(self.settings.model_params(), &self.settings.inputs, start).map_err(|e| {
+        ContactModel::new(
+            self.core.settings.model_params(),
+            &self.core.settings.inputs,
+            start,
+        )
+        .map_err(|e| {
             Failure::error(format!(
                 "{function}: {} describe no contact: {e}",
                 culprits(&e)
@@ -271,29 +272,29 @@ impl Slave {
     }
 
     pub fn terminate(&mut self) -> FmiResult {
-        self.state = MachineState::Terminated;
+        self.core.state = MachineState::Terminated;
         self.log(Status::Ok, Category::Events, "terminated");
         Ok(Status::Ok)
     }
 
     pub fn reset(&mut self) -> FmiResult {
-        self.state = MachineState::Instantiated;
-        self.settings = Settings::from_start_values();
-        self.time_s = 0.0;
-        self.stop_time_s = None;
-        self.model = None;
+        self.core.state = MachineState::Instantiated;
+        self.core.settings = Settings::from_start_values();
+        self.core.time_s = 0.0;
+        self.core.stop_time_s = None;
+        self.core.model = None;
         self.outputs = None;
-        self.input_rates = NO_RATES;
+        self.core.input_rates = NO_RATES;
         self.log(Status::Ok, Category::Events, "reset to the start values");
         Ok(Status::Ok)
     }
 
     /// An output now; during initialization it comes from a model of the current values.
     fn output(&mut self, v: RealVariable) -> FmiResult<Option<f64>> {
-        if self.model.is_none() {
-            self.model = Some(self.build_model("fmi2GetReal")?);
+        if self.core.model.is_none() {
+            self.core.model = Some(self.build_model("fmi2GetReal")?);
         }
-        let model = self.model.as_ref().expect("built above");
+        let model = self.core.model.as_ref().expect("built above");
         Ok(self
             .outputs
             .get_or_insert_with(Outputs::default)
@@ -303,7 +304,7 @@ impl Slave {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = real_variable(*vr).ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?;
-            let mut settings = self.settings;
+            let mut settings = self.core.settings;
             *value = match settings.real_mut(info.variable) {
                 Some(slot) => *slot,
                 None => self
@@ -318,7 +319,7 @@ impl Slave {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = integer_variable(*vr)
                 .ok_or_else(|| unknown("fmi2GetInteger", "Integer or Enumeration", *vr))?;
-            let mut settings = self.settings;
+            let mut settings = self.core.settings;
             *value = *settings
                 .integer_mut(info.variable)
                 .expect("every Integer is a parameter");
@@ -330,7 +331,7 @@ impl Slave {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info =
                 boolean_variable(*vr).ok_or_else(|| unknown("fmi2GetBoolean", "Boolean", *vr))?;
-            let mut settings = self.settings;
+            let mut settings = self.core.settings;
             *value = *settings
                 .boolean_mut(info.variable)
                 .expect("every Boolean is a parameter");
@@ -340,7 +341,7 @@ impl Slave {
 
     /// May this variable be set now (FMI 2.0 CS state table)?
     fn check_settable<V>(&self, function: &str, info: &VariableInfo<V>) -> FmiResult<()> {
-        let allowed = match (info.causality, self.state) {
+        let allowed = match (info.causality, self.core.state) {
             (Causality::Output, _) => false,
             (Causality::Input, _) => true,
             (
@@ -357,7 +358,7 @@ impl Slave {
                 Causality::Output => "it is an output".to_string(),
                 _ => format!(
                     "a {:?} {:?} cannot be set in state {:?}",
-                    info.variability, info.causality, self.state
+                    info.variability, info.causality, self.core.state
                 ),
             };
             Err(Failure::error(format!(
@@ -393,8 +394,10 @@ impl Slave {
         candidate.check_combinations().map_err(|why| {
             Failure::error(format!("{function}: rejected: {why}; nothing was changed"))
         })?;
-        if let (Some(model), MachineState::StepComplete) = (self.model.as_mut(), self.state) {
-            if candidate.friction != self.settings.friction {
+        if let (Some(model), MachineState::StepComplete) =
+            (self.core.model.as_mut(), self.core.state)
+        {
+            if candidate.friction != self.core.settings.friction {
                 model
                     .set_friction(candidate.model_params().friction)
                     .map_err(|e| {
@@ -402,11 +405,11 @@ impl Slave {
                     })?;
             }
         }
-        if candidate != self.settings {
-            self.settings = candidate;
-            if self.state != MachineState::StepComplete {
+        if candidate != self.core.settings {
+            self.core.settings = candidate;
+            if self.core.state != MachineState::StepComplete {
                 // Initial values changed: rebuild when outputs or the step need the model.
-                self.model = None;
+                self.core.model = None;
                 self.outputs = None;
             }
         }
@@ -419,7 +422,7 @@ impl Slave {
         if vrs.contains(&PANIC_PROBE_VALUE_REFERENCE) {
             panic!("panic probe: value reference {PANIC_PROBE_VALUE_REFERENCE}");
         }
-        let mut candidate = self.settings;
+        let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
             let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
             self.check_settable(F, info)?;
@@ -431,8 +434,8 @@ impl Slave {
         self.commit(F, candidate)?;
         // A newly set input holds until its derivative is given again.
         for vr in vrs {
-            if let Some(rate) =
-                real_variable(*vr).and_then(|info| rate_slot(&mut self.input_rates, info.variable))
+            if let Some(rate) = real_variable(*vr)
+                .and_then(|info| rate_slot(&mut self.core.input_rates, info.variable))
             {
                 *rate = 0.0;
             }
@@ -449,7 +452,7 @@ impl Slave {
         values: &[f64],
     ) -> FmiResult {
         const F: &str = "fmi2SetRealInputDerivatives";
-        let mut rates = self.input_rates;
+        let mut rates = self.core.input_rates;
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
             let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
             let slot = rate_slot(&mut rates, info.variable).ok_or_else(|| {
@@ -469,13 +472,13 @@ impl Slave {
             }
             *slot = *value;
         }
-        self.input_rates = rates;
+        self.core.input_rates = rates;
         Ok(Status::Ok)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
         const F: &str = "fmi2SetInteger";
-        let mut candidate = self.settings;
+        let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
             let info =
                 integer_variable(*vr).ok_or_else(|| unknown(F, "Integer or Enumeration", *vr))?;
@@ -490,7 +493,7 @@ impl Slave {
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
         const F: &str = "fmi2SetBoolean";
-        let mut candidate = self.settings;
+        let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
             let info = boolean_variable(*vr).ok_or_else(|| unknown(F, "Boolean", *vr))?;
             self.check_settable(F, info)?;
@@ -509,24 +512,24 @@ impl Slave {
                 "{F}: communicationStepSize = {step_s} must be > 0 and finite"
             )));
         }
-        let tolerance = TIME_TOLERANCE * self.time_s.abs().max(1.0) + 1e-6 * step_s;
-        let on_time = (communication_point_s - self.time_s).abs() <= tolerance; // false for NaN
+        let tolerance = TIME_TOLERANCE * self.core.time_s.abs().max(1.0) + 1e-6 * step_s;
+        let on_time = (communication_point_s - self.core.time_s).abs() <= tolerance; // false for NaN
         if !on_time {
             return Err(Failure::error(format!(
                 "{F}: currentCommunicationPoint = {communication_point_s} s does not match the FMU time {} s",
-                self.time_s
+                self.core.time_s
             )));
         }
         let end_time = communication_point_s + step_s;
-        if let Some(stop) = self.stop_time_s {
+        if let Some(stop) = self.core.stop_time_s {
             if end_time > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
                     "{F}: a step to {end_time} s goes past the defined stopTime {stop} s"
                 )));
             }
         }
-        let start = self.settings.inputs;
-        let r = self.input_rates;
+        let start = self.core.settings.inputs;
+        let r = self.core.input_rates;
         let end = Inputs {
             load_n: start.load_n + step_s * r.load_n,
             inflation_pa: start.inflation_pa + step_s * r.inflation_pa,
@@ -536,6 +539,7 @@ impl Slave {
         };
         let ramped = end != start;
         let model = self
+            .core
             .model
             .as_mut()
             .ok_or_else(|| Failure::error(format!("{F}: no model (not initialized)")))?;
@@ -550,56 +554,39 @@ impl Slave {
             if let (true, Some(saved)) = (ramped, self.rollback.as_ref()) {
                 model.clone_from(saved);
             }
-            self.state = MachineState::Error;
+            self.core.state = MachineState::Error;
             return Err(Failure::error(format!(
                 "{F}: step from {communication_point_s} s rejected: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the state stays at t = {} s",
-                start.load_n, start.inflation_pa, start.speed_m_per_s, start.wheel_speed_rad_per_s, start.brake_torque_nm, self.time_s
+                start.load_n, start.inflation_pa, start.speed_m_per_s, start.wheel_speed_rad_per_s, start.brake_torque_nm, self.core.time_s
             )));
         }
-        self.time_s = end_time;
+        self.core.time_s = end_time;
         self.outputs = None;
         if ramped {
             // The inputs went on linearly to the end of the step; the rates are used up.
-            self.settings.inputs = end;
-            self.input_rates = NO_RATES;
+            self.core.settings.inputs = end;
+            self.core.input_rates = NO_RATES;
         }
         Ok(Status::Ok)
     }
 
     pub fn last_successful_time(&self) -> f64 {
-        self.time_s
+        self.core.time_s
     }
 
     /// A complete snapshot (fmi2GetFMUstate).
     pub fn snapshot(&self) -> Snapshot {
-        Snapshot {
-            state: self.state,
-            settings: self.settings,
-            time_s: self.time_s,
-            stop_time_s: self.stop_time_s,
-            input_rates: self.input_rates,
-            model: self.model.clone(),
-        }
+        self.core.clone()
     }
 
     /// Retakes a snapshot into an existing one, reusing its buffers.
     pub fn snapshot_into(&self, target: &mut Snapshot) {
-        target.state = self.state;
-        target.settings = self.settings;
-        target.time_s = self.time_s;
-        target.stop_time_s = self.stop_time_s;
-        target.input_rates = self.input_rates;
-        target.model.clone_from(&self.model);
+        target.clone_from(&self.core);
     }
 
     /// fmi2SetFMUstate: the instance continues exactly as from the snapshot.
     pub fn restore(&mut self, snapshot: &Snapshot) -> FmiResult {
-        self.state = snapshot.state;
-        self.settings = snapshot.settings;
-        self.time_s = snapshot.time_s;
-        self.stop_time_s = snapshot.stop_time_s;
-        self.input_rates = snapshot.input_rates;
-        self.model.clone_from(&snapshot.model);
+        self.core.clone_from(snapshot);
         self.outputs = None;
         Ok(Status::Ok)
     }

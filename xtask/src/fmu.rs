@@ -2,7 +2,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 
 use crate::{root, Result};
 
@@ -31,8 +31,7 @@ pub fn package() -> Result<PathBuf> {
 /// never mixes with the packaged library.
 pub fn panic_probe_library() -> Result<PathBuf> {
     let target = root().join("target").join("panic-probe");
-    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .current_dir(root())
+    let status = crate::cargo()
         .args([
             "build",
             "--release",
@@ -55,8 +54,7 @@ pub fn panic_probe_library() -> Result<PathBuf> {
 /// `cargo build --release --lib`, reading the cdylib path and the build script's OUT_DIR
 /// from cargo's JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {
-    let output = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .current_dir(root())
+    let output = crate::cargo()
         .args([
             "build",
             "--release",
