@@ -32,6 +32,10 @@
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
@@ -1256,6 +1260,14 @@
     <!-- 288 -->
     <ScalarVariable name="contact.tau[41]" valueReference="1540" causality="output" variability="continuous" initial="calculated" description="Longitudinal stress at x = a*(1 - 40/20)">
       <Real unit="Pa" displayUnit="kPa"/>
+    </ScalarVariable>
+    <!-- 289: added after the outputs so that their indices stay -->
+    <ScalarVariable name="tread.lowSpeedDamping" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="T of the low-speed tread damping Kx*T*de/dt at a fixed contact point (0: off); not in the paper, vanishes in steady state">
+      <Real unit="s" displayUnit="ms" min="0" max="1" start="0.0025"/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="tread.dampingFadeSpeed" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="The low-speed damping fades out (cosine) up to this wheel-centre speed">
+      <Real unit="m/s" displayUnit="km/h" min="0.01" max="100" start="3"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -347,20 +347,20 @@ fn steady_spin_for_torque(p: &ModelParams, base: &Inputs, torque: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// ω over 3 s from a 1 % perturbed steady spin; returns (tail min, tail max, tail mean).
+/// ω over 4 s from a start spin; returns (tail min, tail max, tail mean) of the last second.
 fn spin_history(p: &ModelParams, inputs: &Inputs, start_spin: f64, dt: f64) -> (f64, f64, f64) {
     let start = Inputs {
         wheel_speed_rad_per_s: start_spin,
         ..*inputs
     };
     let mut m = ContactModel::new(*p, &start, Start::Steady).unwrap();
-    let steps = (3.0 / dt) as usize;
+    let steps = (4.0 / dt).round() as usize;
     let mut tail = Vec::new();
     for s in 0..steps {
         m.advance(dt, inputs).unwrap();
         let w = m.wheel_speed_rad_per_s();
-        assert!(w.is_finite() && w > 0.0, "dt={dt}: ω = {w}");
-        if s >= steps * 2 / 3 {
+        assert!(w.is_finite() && w >= 0.0, "dt={dt}: ω = {w}");
+        if s >= steps * 3 / 4 {
             tail.push(w);
         }
     }
@@ -371,7 +371,7 @@ fn spin_history(p: &ModelParams, inputs: &Inputs, start_spin: f64, dt: f64) -> (
 }
 
 #[test]
-fn integrated_wheel_is_stable_for_long_steps_at_every_speed() {
+fn integrated_wheel_converges_for_long_steps_at_every_speed() {
     let (mut p, base) = table6();
     p.wheel.mode = WheelMode::Integrated;
     let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
@@ -399,37 +399,73 @@ fn integrated_wheel_is_stable_for_long_steps_at_every_speed() {
             ..base
         };
         let expected = steady_spin_for_torque(&p, &inputs, torque);
-        let runs: Vec<_> = [1e-3, 5e-3, 10e-3]
-            .iter()
-            .map(|&dt| spin_history(&p, &inputs, 1.01 * expected, dt))
-            .collect();
-        for (dt, &(lo, hi, mean)) in [1e-3, 5e-3, 10e-3].iter().zip(&runs) {
-            // The spin settles where the steady solver puts it, whatever the step.
-            assert!(
-                (mean - expected).abs() < 0.01 * free,
-                "V={v} dt={dt}: ω {mean} vs steady {expected}"
-            );
-            if v >= 5.0 {
+        // From free rolling (the brake applied at once) and from a perturbed steady spin.
+        for start in [free, 1.01 * expected] {
+            for dt in [1e-3, 5e-3, 10e-3] {
+                let (lo, hi, mean) = spin_history(&p, &inputs, start, dt);
                 assert!(
                     hi - lo < 0.01 * free,
-                    "V={v} dt={dt}: residual oscillation {}",
-                    hi - lo
-                );
-            } else {
-                // At 0.5 m/s the tread-on-wheel torsional mode has almost no damping in this
-                // model (see the README): it neither grows nor depends on the step.
-                assert!(
-                    hi - lo < 0.05 * free,
-                    "V={v} dt={dt}: oscillation grew to {}",
+                    "V={v} dt={dt} start={start}: residual oscillation {}",
                     hi - lo
                 );
                 assert!(
-                    ((hi - lo) - (runs[0].1 - runs[0].0)).abs() < 0.01 * free,
-                    "V={v}: step-dependent"
+                    (mean - expected).abs() < 0.01 * free,
+                    "V={v} dt={dt}: ω {mean} vs steady {expected}"
                 );
             }
         }
     }
+}
+
+#[test]
+fn without_low_speed_damping_the_slow_torsional_mode_persists_but_does_not_grow() {
+    // The paper's model as printed (the README's limitation, measured): at 0.5 m/s a sudden
+    // brake near lock leaves an oscillation that neither dies out nor grows.
+    let (mut p, base) = table6();
+    p.wheel.mode = WheelMode::Integrated;
+    p.damping.time_s = 0.0;
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let free = 0.5 / c.free_rolling_radius_m;
+    let inputs = Inputs {
+        speed_m_per_s: 0.5,
+        brake_torque_nm: 0.9 * 0.999 * 3000.0 * c.loaded_radius_m,
+        ..base
+    };
+    let (lo, hi, _) = spin_history(&p, &inputs, free, 1e-3);
+    assert!(hi - lo > 0.1 * free, "undamped: {}", hi - lo);
+    assert!(hi - lo < 0.5 * free, "bounded: {}", hi - lo);
+}
+
+#[test]
+fn low_speed_damping_leaves_the_steady_state_alone() {
+    // ∂e/∂t at a fixed point is zero in the steady state: with and without the damping the
+    // transient settles to the same force at 1 m/s, where the damping is active.
+    let (p, base) = table6();
+    let slow = Inputs {
+        speed_m_per_s: 1.0,
+        wheel_speed_rad_per_s: 0.9 / 0.2596,
+        ..base
+    };
+    let undamped = ModelParams {
+        damping: LowSpeedDamping {
+            time_s: 0.0,
+            ..p.damping
+        },
+        ..p
+    };
+    let mut a = ContactModel::new(p, &slow, Start::Undeformed).unwrap();
+    let mut b = ContactModel::new(undamped, &slow, Start::Undeformed).unwrap();
+    for _ in 0..800 {
+        a.advance(1e-3, &slow).unwrap();
+        b.advance(1e-3, &slow).unwrap();
+    }
+    let (fa, fb) = (
+        a.report().longitudinal_force_n,
+        b.report().longitudinal_force_n,
+    );
+    assert!((fa / fb - 1.0).abs() < 2e-3, "{fa} vs {fb}");
+    assert_eq!(p.damping.at(3.0), 0.0);
+    assert_eq!(p.damping.at(0.0), p.damping.time_s);
 }
 
 #[test]

@@ -5,8 +5,8 @@ use super::description::{
     REAL_VARIABLES,
 };
 use crate::physics::{
-    FrictionLaw, FrictionParams, Inputs, Kinematics, ModelParams, PressureShape, TireParams,
-    WheelMode, WheelParams,
+    FrictionLaw, FrictionParams, Inputs, Kinematics, LowSpeedDamping, ModelParams, PressureShape,
+    TireParams, WheelMode, WheelParams,
 };
 
 /// Everything a master can set, in SI units.
@@ -22,6 +22,7 @@ pub struct Settings {
     pub friction_law: i32,
     pub wheel_mode: i32,
     pub wheel_inertia_kg_m2: f64,
+    pub damping: LowSpeedDamping,
     pub steady_start: bool,
     pub inputs: Inputs,
 }
@@ -41,6 +42,7 @@ impl Settings {
             friction_law: 1,
             wheel_mode: 1,
             wheel_inertia_kg_m2: physics.wheel.inertia_kg_m2,
+            damping: physics.damping,
             steady_start: true,
             inputs: Inputs::table6(&physics.tire),
         };
@@ -82,6 +84,8 @@ impl Settings {
             FrictionBeta => &mut self.friction.speed_decay_s_per_m,
             FrictionVS => &mut self.friction.stribeck_speed_m_per_s,
             WheelJ => &mut self.wheel_inertia_kg_m2,
+            TreadLowSpeedDamping => &mut self.damping.time_s,
+            TreadDampingFadeSpeed => &mut self.damping.fade_speed_m_per_s,
             Fz => &mut self.inputs.load_n,
             Pa => &mut self.inputs.inflation_pa,
             V => &mut self.inputs.speed_m_per_s,
@@ -154,6 +158,7 @@ impl Settings {
                 },
                 inertia_kg_m2: self.wheel_inertia_kg_m2,
             },
+            damping: self.damping,
         }
     }
 }

@@ -20,7 +20,9 @@ pub use error::ContactError;
 pub use friction::{FrictionLaw, FrictionParams};
 pub use geometry::{Contact, TireParams};
 pub use kinematics::Kinematics;
-pub use model::{ContactModel, ContactReport, Inputs, ModelParams, ProfilePoint, Start};
+pub use model::{
+    ContactModel, ContactReport, Inputs, LowSpeedDamping, ModelParams, ProfilePoint, Start,
+};
 pub use pressure::PressureShape;
 pub use steady::{SteadySolution, SteadyTotals};
 pub use wheel::{WheelMode, WheelParams};

@@ -20,6 +20,41 @@ pub struct ModelParams {
     pub pressure: PressureShape,
     pub friction: FrictionParams,
     pub wheel: WheelParams,
+    pub damping: LowSpeedDamping,
+}
+
+/// A damping of the tread's deformation rate at a fixed place in the contact, faded out above
+/// `fade_speed`: the paper's model has none, and without it the wheel-on-tread torsional mode
+/// is undamped at walking speeds (see the README). It vanishes in the steady state, so the
+/// paper's steady distributions are unchanged; Pacejka's tire models add the same kind of
+/// low-speed damping.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LowSpeedDamping {
+    /// T in τ = Kx·(e + T·∂e/∂t) [s]; 0 switches it off.
+    pub time_s: f64,
+    /// Full below, cosine fade to zero at this wheel-centre speed [m/s].
+    pub fade_speed_m_per_s: f64,
+}
+
+impl Default for LowSpeedDamping {
+    fn default() -> Self {
+        LowSpeedDamping {
+            time_s: 2.5e-3,
+            fade_speed_m_per_s: 3.0,
+        }
+    }
+}
+
+impl LowSpeedDamping {
+    /// T at this wheel-centre speed: T·(1 + cos(π·|V|/fade))/2 below the fade speed.
+    pub fn at(&self, speed_m_per_s: f64) -> f64 {
+        let v = speed_m_per_s.abs();
+        if self.time_s <= 0.0 || v >= self.fade_speed_m_per_s {
+            0.0
+        } else {
+            0.5 * self.time_s * (1.0 + (std::f64::consts::PI * v / self.fade_speed_m_per_s).cos())
+        }
+    }
 }
 
 /// Default N: within 0.5 % of a 10× finer solution in the Table 6 case (see the README).
@@ -44,6 +79,7 @@ impl Default for ModelParams {
             pressure: PressureShape::Parabolic,
             friction: FrictionParams::default(),
             wheel: WheelParams::default(),
+            damping: LowSpeedDamping::default(),
         }
     }
 }
@@ -104,6 +140,8 @@ impl ModelParams {
         positive("friction.vS", f.stribeck_speed_m_per_s)?;
         non_negative("friction.scale", f.road_scale)?;
         positive("wheel.J", self.wheel.inertia_kg_m2)?;
+        non_negative("tread.lowSpeedDamping", self.damping.time_s)?;
+        positive("tread.dampingFadeSpeed", self.damping.fade_speed_m_per_s)?;
         // Eq. 3 must hold at the join of the light-load law, or no load has a contact.
         t.contact_length_m(LIGHT_LOAD_JOIN_DEFLECTION_M)?;
         Ok(())
@@ -491,6 +529,7 @@ impl ContactModel {
                     dt: dt_sub,
                     phase_end,
                     speed_m_per_s: self.direction * mid.speed_m_per_s,
+                    damping_s: p.damping.at(mid.speed_m_per_s),
                 };
                 self.tread.sweep(&contact, p.kinematics, &law, sweep)
             };

@@ -246,6 +246,7 @@ impl March<'_> {
                     deformation_m: stress_c / kx,
                     sliding_speed_m_per_s: 0.0,
                     slide_direction: s_c.signum(),
+                    damping_stress_pa: 0.0,
                 };
                 let dt_c = (xi_c - xi) / xi_rate(&self.contact, self.omega);
                 if dt_c > 0.0 {

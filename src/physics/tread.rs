@@ -17,6 +17,8 @@ pub struct TreadElement {
     pub sliding_speed_m_per_s: f64,
     /// 0 while stuck; while sliding, the sign of the deformation it slides with.
     pub slide_direction: f64,
+    /// Low-speed damping stress on top of Kx·e while stuck [Pa] (see [`Sweep::damping_s`]).
+    pub damping_stress_pa: f64,
 }
 
 /// What an element needs to know about the tread and the road.
@@ -30,6 +32,11 @@ pub struct TreadLaw<'a> {
 impl TreadElement {
     pub fn is_sliding(&self) -> bool {
         self.slide_direction != 0.0
+    }
+
+    /// τ: the elastic stress plus the damping stress [Pa].
+    pub fn stress_pa(&self, kx: f64) -> f64 {
+        kx * self.deformation_m + self.damping_stress_pa
     }
 
     /// Signed sliding speed, in the direction of the deformation [m/s].
@@ -131,6 +138,9 @@ pub struct Sweep {
     pub phase_end: f64,
     /// Travel-frame wheel-centre speed V [m/s].
     pub speed_m_per_s: f64,
+    /// T of the low-speed damping stress Kx·T·∂e/∂t at a fixed place in the contact [s]; 0
+    /// for none. The rate is Eulerian, so it vanishes in the steady state.
+    pub damping_s: f64,
 }
 
 impl Clone for TreadState {
@@ -251,15 +261,34 @@ impl TreadState {
     ) -> Integrals {
         self.refresh_nodes(contact, kinematics);
         let phase_start = self.phase;
+        let moved = sweep.phase_end - phase_start;
+        let kx = law.stiffness_n_per_m3;
+        let static_limit = law.friction.static_limit();
+        let n = self.elements.len();
         let mut sums = Integrals::default();
-        for (j, element) in self.elements.iter_mut().enumerate() {
+        for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
             let slip_speed = sweep.speed_m_per_s - (x_start - x_end) / sweep.dt;
             let pressure = contact.pressure.at(x_end);
+            // The deformation field where element j ends, before this substep: between the
+            // old j and the old j + 1 (the material moves toward the trailing edge).
+            let old = self.elements[j].deformation_m;
+            let behind = self.elements.get(j + 1).map_or(old, |e| e.deformation_m);
+            let element = &mut self.elements[j];
             element.step(slip_speed, sweep.dt, pressure, law);
+            element.damping_stress_pa = if sweep.damping_s > 0.0 && !element.is_sliding() {
+                let field_before = old + moved * (behind - old);
+                let rate = (element.deformation_m - field_before) / sweep.dt;
+                let elastic = kx * element.deformation_m;
+                let limit = static_limit * pressure;
+                // Within the friction limit: the damper cannot make the tip slide.
+                (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
+            } else {
+                0.0
+            };
             let width = self.nodes_m[j] - self.nodes_m[j + 1];
-            sums.stress_n_per_m += law.stiffness_n_per_m3 * element.deformation_m * width;
+            sums.stress_n_per_m += element.stress_pa(kx) * width;
             sums.pressure_n_per_m += pressure * width;
         }
         if sweep.phase_end >= 1.0 {
@@ -284,7 +313,7 @@ impl TreadState {
         for (j, e) in self.elements.iter().enumerate() {
             let width = self.slot_width(j);
             let x = Self::position(&self.nodes_m, j, self.phase);
-            sums.stress_n_per_m += kx * e.deformation_m * width;
+            sums.stress_n_per_m += e.stress_pa(kx) * width;
             sums.pressure_n_per_m += contact.pressure.at(x) * width;
         }
         sums
@@ -348,6 +377,7 @@ impl TreadState {
                 deformation_m: direction * mu * contact.pressure.at(x) / law.stiffness_n_per_m3,
                 sliding_speed_m_per_s: speed_m_per_s.abs() * direction.abs(),
                 slide_direction: direction,
+                damping_stress_pa: 0.0,
             };
         }
     }
@@ -394,6 +424,7 @@ mod tests {
             deformation_m: p / 3e7,
             sliding_speed_m_per_s: 0.0,
             slide_direction: 1.0,
+            damping_stress_pa: 0.0,
         };
         let dt = 1e-6;
         for _ in 0..40 {
