@@ -148,10 +148,7 @@ impl ModelParams {
     }
 
     fn tread_law(&self) -> TreadLaw<'_> {
-        TreadLaw {
-            stiffness_n_per_m3: self.tread_stiffness_n_per_m3,
-            friction: &self.friction,
-        }
+        TreadLaw::new(self.tread_stiffness_n_per_m3, &self.friction)
     }
 }
 

@@ -59,9 +59,7 @@ impl PressureProfile {
             return 0.0;
         }
         let r = x_m / self.half_length_m;
-        (self.parabola_peak_pa * (1.0 - r * r))
-            .min(self.limit_pa)
-            .max(0.0)
+        (self.parabola_peak_pa * (1.0 - r * r)).clamp(0.0, self.limit_pa)
     }
 
     /// The highest pressure in the contact.

@@ -194,10 +194,7 @@ struct March<'a> {
 
 impl March<'_> {
     fn law(&self) -> TreadLaw<'_> {
-        TreadLaw {
-            stiffness_n_per_m3: self.params.tread_stiffness_n_per_m3,
-            friction: &self.params.friction,
-        }
+        TreadLaw::new(self.params.tread_stiffness_n_per_m3, &self.params.friction)
     }
 
     /// Eq. 13: s = V·t − (a − x), t the time since entry; and the margin g = Kx·|s| − μ0·p.

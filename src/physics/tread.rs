@@ -27,6 +27,18 @@ pub struct TreadLaw<'a> {
     /// Kx [N/m³].
     pub stiffness_n_per_m3: f64,
     pub friction: &'a FrictionParams,
+    /// μ(0)/Kx: the largest stuck deformation per Pa of pressure [m/Pa].
+    stick_limit_m_per_pa: f64,
+}
+
+impl<'a> TreadLaw<'a> {
+    pub fn new(stiffness_n_per_m3: f64, friction: &'a FrictionParams) -> Self {
+        TreadLaw {
+            stiffness_n_per_m3,
+            friction,
+            stick_limit_m_per_pa: friction.static_limit() / stiffness_n_per_m3,
+        }
+    }
 }
 
 impl TreadElement {
@@ -62,7 +74,7 @@ impl TreadElement {
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
         let travel = slip_speed * dt;
         let stuck = self.deformation_m + travel;
-        let limit = law.friction.static_limit() * pressure_pa / law.stiffness_n_per_m3;
+        let limit = law.stick_limit_m_per_pa * pressure_pa;
         if stuck.abs() <= limit {
             self.deformation_m = stuck;
             return;
@@ -262,6 +274,7 @@ impl TreadState {
         self.refresh_nodes(contact, kinematics);
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
+        let per_dt = 1.0 / sweep.dt;
         let kx = law.stiffness_n_per_m3;
         let static_limit = law.friction.static_limit();
         let n = self.elements.len();
@@ -269,24 +282,26 @@ impl TreadState {
         for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
-            let slip_speed = sweep.speed_m_per_s - (x_start - x_end) / sweep.dt;
+            let slip_speed = sweep.speed_m_per_s - (x_start - x_end) * per_dt;
             let pressure = contact.pressure.at(x_end);
-            // The deformation field where element j ends, before this substep: between the
-            // old j and the old j + 1 (the material moves toward the trailing edge).
             let old = self.elements[j].deformation_m;
-            let behind = self.elements.get(j + 1).map_or(old, |e| e.deformation_m);
-            let element = &mut self.elements[j];
-            element.step(slip_speed, sweep.dt, pressure, law);
-            element.damping_stress_pa = if sweep.damping_s > 0.0 && !element.is_sliding() {
+            self.elements[j].step(slip_speed, sweep.dt, pressure, law);
+            let damping = if sweep.damping_s > 0.0 && !self.elements[j].is_sliding() {
+                // The deformation field where element j ends, before this substep: between
+                // the old j and the old j + 1 (not stepped yet; the material moves toward
+                // the trailing edge).
+                let behind = self.elements.get(j + 1).map_or(old, |e| e.deformation_m);
                 let field_before = old + moved * (behind - old);
-                let rate = (element.deformation_m - field_before) / sweep.dt;
-                let elastic = kx * element.deformation_m;
+                let rate = (self.elements[j].deformation_m - field_before) * per_dt;
+                let elastic = kx * self.elements[j].deformation_m;
                 let limit = static_limit * pressure;
                 // Within the friction limit: the damper cannot make the tip slide.
                 (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
             } else {
                 0.0
             };
+            let element = &mut self.elements[j];
+            element.damping_stress_pa = damping;
             let width = self.nodes_m[j] - self.nodes_m[j + 1];
             sums.stress_n_per_m += element.stress_pa(kx) * width;
             sums.pressure_n_per_m += pressure * width;
@@ -390,10 +405,7 @@ mod tests {
     #[test]
     fn element_sticks_slides_and_resticks() {
         let friction = FrictionParams::default();
-        let law = TreadLaw {
-            stiffness_n_per_m3: 3e7,
-            friction: &friction,
-        };
+        let law = TreadLaw::new(3e7, &friction);
         let mut e = TreadElement::default();
         // 1 mm of slip under 1 bar sticks: limit is 1e5/3e7 = 3.3 mm.
         e.step(1.0, 1e-3, 1e5, &law);
@@ -415,10 +427,7 @@ mod tests {
     fn sliding_speed_follows_eq19_closed_form() {
         // Constant p and Vslip: Vs(t) = Vslip·(1 − exp(−Kx·t/(β·p))).
         let friction = FrictionParams::default();
-        let law = TreadLaw {
-            stiffness_n_per_m3: 3e7,
-            friction: &friction,
-        };
+        let law = TreadLaw::new(3e7, &friction);
         let p = 3e5;
         let mut e = TreadElement {
             deformation_m: p / 3e7,
