@@ -114,3 +114,18 @@ def test_rejected_input_is_logged_and_kept(fmu_path):
         assert any("V = NaN" in m and "valid range" in m for _, _, m in tire.messages)
         tire.step(1e-3)
         assert math.isfinite(tire.get("Fx"))
+
+
+def test_fmutool_schema_and_semantic_checks_pass(fmu_path):
+    """A second, schema-based validator (fmu-manipulation-toolbox)."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    fmutool = shutil.which("fmutool") or str(Path(sys.executable).with_name("fmutool"))
+    out = subprocess.run([fmutool, "-input", fmu_path, "-check"], capture_output=True, text=True, timeout=300)
+    text = out.stdout + out.stderr
+    assert "seems to be compliant with FMI-2.0" in text, text
+    assert "No semantic error" in text, text
+    assert "ERROR" not in text, text
