@@ -51,6 +51,15 @@ fn c_abi(c: &mut Criterion) {
     .iter()
     .map(|n| vr(n))
     .collect();
+    let mut state = std::ptr::null_mut();
+    unsafe { assert_eq!((api.fmi2GetFMUstate)(instance.c, &mut state), OK) };
+    c.bench_function("fmi2GetFMUstate, reusing a state", |b| {
+        b.iter(|| unsafe { (api.fmi2GetFMUstate)(instance.c, &mut state) })
+    });
+    c.bench_function("fmi2SetFMUstate", |b| {
+        b.iter(|| unsafe { (api.fmi2SetFMUstate)(instance.c, state) })
+    });
+    unsafe { (api.fmi2FreeFMUstate)(instance.c, &mut state) };
     let mut values = vec![0.0; all.len()];
     c.bench_function("fmi2GetReal, all 15 scalar outputs (cached)", |b| {
         b.iter(|| unsafe {

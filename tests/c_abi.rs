@@ -328,3 +328,33 @@ fn unsupported_capabilities_say_why() {
         i.log.text()
     );
 }
+
+#[test]
+fn an_existing_fmu_state_is_refilled_in_place() {
+    let api = Api::load();
+    let i = Instance::new(&api, "state");
+    i.initialize(None);
+    let mut state = null_mut();
+    unsafe {
+        assert_eq!((api.fmi2GetFMUstate)(i.c, &mut state), OK);
+        let first = state;
+        assert_eq!(i.step(0.0, 1e-3), OK);
+        let fx = i.get(vr("Fx"));
+        assert_eq!((api.fmi2GetFMUstate)(i.c, &mut state), OK);
+        assert_eq!(state, first, "the standard's reuse: the same state object");
+        assert_eq!(i.step(1e-3, 1e-3), OK);
+        assert_eq!((api.fmi2SetFMUstate)(i.c, state), OK);
+        assert_eq!(i.get(vr("Fx")), fx);
+        let mut time = 0.0;
+        assert_eq!((api.fmi2GetRealStatus)(i.c, 2, &mut time), OK);
+        assert_eq!(time, 1e-3);
+        assert_eq!((api.fmi2FreeFMUstate)(i.c, &mut state), OK);
+        assert!(state.is_null());
+        assert_eq!(
+            (api.fmi2FreeFMUstate)(i.c, &mut state),
+            OK,
+            "freeing NULL is a no-op"
+        );
+        assert_eq!((api.fmi2SetFMUstate)(i.c, null_mut()), ERROR);
+    }
+}
