@@ -200,30 +200,61 @@ pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result
     });
     let y = DVector::from_fn(n, |i, _| rows[i].deflection_m.powi(2));
     let (start, _, _) = least_squares(&x, &y)?;
-    // Gauss–Newton on the deflection residuals.
-    let (mut c1, mut c2) = (start[0], start[1]);
+    // Gauss–Newton on the deflection residuals, with step halving so that every step lowers
+    // the sum of squares and keeps C1 > 0 (Eq. 2 needs it).
+    let sum_of_squares = |c1: f64, c2: f64| -> f64 {
+        if !(c1 > 0.0 && c1.is_finite() && c2.is_finite()) {
+            return f64::INFINITY;
+        }
+        rows.iter()
+            .map(|r| (r.deflection_m - deflection(c1, c2, r.load_n, stiffening(r)).0).powi(2))
+            .sum()
+    };
+    let (mut c1, mut c2) = if start[0] > 0.0 {
+        (start[0], start[1])
+    } else {
+        let mean = rows
+            .iter()
+            .map(|r| r.deflection_m.powi(2) / r.load_n)
+            .sum::<f64>()
+            / n as f64;
+        (mean, 0.0)
+    };
     let mut jacobian = DMatrix::zeros(n, 2);
     let mut residual = DVector::zeros(n);
-    for _ in 0..50 {
+    let fill = |c1: f64, c2: f64, jacobian: &mut DMatrix<f64>, residual: &mut DVector<f64>| {
         for (i, r) in rows.iter().enumerate() {
             let (d, d1, d2) = deflection(c1, c2, r.load_n, stiffening(r));
             residual[i] = r.deflection_m - d;
             jacobian[(i, 0)] = d1;
             jacobian[(i, 1)] = d2;
         }
+    };
+    for _ in 0..100 {
+        fill(c1, c2, &mut jacobian, &mut residual);
         let (step, _, _) = least_squares(&jacobian, &residual)?;
-        c1 += step[0];
-        c2 += step[1];
-        if step[0].abs() <= 1e-12 * c1.abs() && step[1].abs() <= 1e-12 * c2.abs().max(1e-12) {
+        let current = sum_of_squares(c1, c2);
+        let mut scale = 1.0;
+        while scale > 1e-6 && sum_of_squares(c1 + scale * step[0], c2 + scale * step[1]) > current {
+            scale *= 0.5;
+        }
+        if scale <= 1e-6 {
+            break; // no step lowers the residuals: converged as far as the data allow
+        }
+        c1 += scale * step[0];
+        c2 += scale * step[1];
+        if (scale * step[0]).abs() <= 1e-12 * c1.abs()
+            && (scale * step[1]).abs() <= 1e-12 * c2.abs().max(1e-12)
+        {
             break;
         }
     }
-    for (i, r) in rows.iter().enumerate() {
-        let (d, d1, d2) = deflection(c1, c2, r.load_n, stiffening(r));
-        residual[i] = r.deflection_m - d;
-        jacobian[(i, 0)] = d1;
-        jacobian[(i, 1)] = d2;
+    if !(c1 > 0.0 && c1.is_finite() && c2.is_finite()) {
+        return Err(format!(
+            "the deflection fit did not converge (C1 = {c1}, C2 = {c2})"
+        ));
     }
+    fill(c1, c2, &mut jacobian, &mut residual);
     let (_, se_c, _) = least_squares(&jacobian, &residual)?;
     // Eq. 4–5: k from each footprint, then k = A − B·dR.
     let x = DMatrix::from_fn(
@@ -694,6 +725,52 @@ mod tests {
             (a.c1.value / b.c1.value - 1.0).abs() < 1e-9
                 && (a.b.value / b.b.value - 1.0).abs() < 1e-9
         );
+    }
+
+    #[test]
+    fn the_command_writes_nothing_for_bad_or_undescribable_data() {
+        let dir = std::env::temp_dir().join(format!("fit-cmd-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join("out");
+        let bad = dir.join("bad.csv");
+        std::fs::write(&bad, "pressure [bar],load [N],width [mm],length [mm],deflection [mm]\n1.9,3000,99,170,26\n1.9,x,99,170,26\n").unwrap();
+        let args = |csv: &Path| {
+            vec![
+                csv.display().to_string(),
+                "--R0".into(),
+                "0.292".into(),
+                "--out".into(),
+                out.display().to_string(),
+            ]
+        };
+        let e = command(&args(&bad)).unwrap_err();
+        assert!(e.contains("line 3"), "{e}");
+        // Deflections the model cannot follow: a warning with the worst rows, no files.
+        let mut text =
+            String::from("pressure [bar],load [N],width [mm],length [mm],deflection [mm]\n");
+        for (k, r) in data("table3_155R13.csv").iter().enumerate() {
+            let scatter = if k % 2 == 0 { 6.0 } else { -6.0 };
+            text += &format!(
+                "{},{},{},{},{}\n",
+                r.pressure_pa / 1e5,
+                r.load_n,
+                r.width_m * 1e3,
+                r.length_m * 1e3,
+                r.deflection_m * 1e3 + scatter
+            );
+        }
+        let scattered = dir.join("scattered.csv");
+        std::fs::write(&scattered, text).unwrap();
+        let e = command(&args(&scattered)).unwrap_err();
+        assert!(
+            e.contains("does not describe") && e.contains("worst rows: line"),
+            "{e}"
+        );
+        assert!(
+            !out.exists() || std::fs::read_dir(&out).unwrap().next().is_none(),
+            "no partial output"
+        );
+        std::fs::remove_dir_all(dir).ok();
     }
 
     #[test]
