@@ -98,13 +98,15 @@ def fig7(fmu, out):
 
 def plot_stops(results, path, title):
     fig, axes = plt.subplots(4, 1, figsize=(10, 10), sharex=True)
-    for r in results:
-        axes[0].plot(r.time, 3.6 * r.speed, label=f"V, {r.label}")
+    for k, r in enumerate(results):
+        color = f"C{k}"
+        axes[0].plot(r.time, 3.6 * r.speed, color=color, label=f"V, {r.label}")
         if r.label.startswith("ABS"):
-            axes[0].plot(r.time, 3.6 * r.wheel_speed, lw=0.8, label=f"ω·re, {r.label}")
-        axes[1].plot(r.time, r.brake_torque, label=r.label)
-        axes[2].plot(r.time, r.slip, lw=0.8, label=r.label)
-        axes[3].plot(r.time, r.mu, lw=0.8, label=r.label)
+            axes[0].plot(r.time, 3.6 * r.wheel_speed, color=color, lw=0.8, ls="--", label=f"ω·re, {r.label}")
+        if not r.label.startswith("ideal"):  # the ideal run prescribes ω: no brake torque
+            axes[1].plot(r.time, r.brake_torque, color=color, label=r.label)
+        axes[2].plot(r.time, r.slip, color=color, lw=0.8, label=r.label)
+        axes[3].plot(r.time, r.mu, color=color, lw=0.8, label=r.label)
     axes[0].set_ylabel("[km/h]")
     axes[1].set_ylabel("Tb [N·m]")
     axes[2].set_ylabel("slip")

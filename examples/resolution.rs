@@ -1,5 +1,5 @@
 //! Prints the resolution study of the README: steady-solver and transient error against N
-//! for the Table 6 case. `cargo run --release --example probe`
+//! for the Table 6 case. `cargo run --release --example resolution`
 use brake_contact::physics::*;
 
 fn main() {
