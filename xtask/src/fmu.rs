@@ -27,21 +27,19 @@ pub fn package() -> Result<PathBuf> {
     Ok(fmu)
 }
 
+/// `cargo build --release --lib --package brake-contact`, to be completed.
+fn build_library() -> std::process::Command {
+    let mut cmd = crate::cargo();
+    cmd.args(["build", "--release", "--lib", "--package", "brake-contact"]);
+    cmd
+}
+
 /// The test-only build with `--features panic-probe`, in its own target directory so that it
 /// never mixes with the packaged library.
 pub fn panic_probe_library() -> Result<PathBuf> {
     let target = root().join("target").join("panic-probe");
-    let status = crate::cargo()
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "--package",
-            "brake-contact",
-            "--features",
-            "panic-probe",
-            "--target-dir",
-        ])
+    let status = build_library()
+        .args(["--features", "panic-probe", "--target-dir"])
         .arg(&target)
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
@@ -54,15 +52,8 @@ pub fn panic_probe_library() -> Result<PathBuf> {
 /// `cargo build --release --lib`, reading the cdylib path and the build script's OUT_DIR
 /// from cargo's JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {
-    let output = crate::cargo()
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "--package",
-            "brake-contact",
-            "--message-format=json-render-diagnostics",
-        ])
+    let output = build_library()
+        .arg("--message-format=json-render-diagnostics")
         .stderr(Stdio::inherit())
         .output()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
