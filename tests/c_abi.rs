@@ -358,3 +358,29 @@ fn an_existing_fmu_state_is_refilled_in_place() {
         assert_eq!((api.fmi2SetFMUstate)(i.c, null_mut()), ERROR);
     }
 }
+
+#[test]
+fn four_threads_with_four_instances_equal_a_serial_run() {
+    let api = Api::load();
+    let run = |load: f64| -> Vec<u64> {
+        let inst = Instance::new(&api, &format!("wheel{load}"));
+        assert_eq!(inst.set(vr("Fz"), load), OK);
+        inst.initialize(None);
+        (0..400)
+            .map(|n| {
+                let t = n as f64 * 1e-3;
+                assert_eq!(inst.set(vr("Tb"), 300.0 + 200.0 * (30.0 * t).sin()), OK);
+                assert_eq!(inst.step(t, 1e-3), OK);
+                inst.get(vr("Fx")).to_bits()
+            })
+            .collect()
+    };
+    let loads = [4200.0, 4100.0, 2600.0, 2500.0];
+    let serial: Vec<Vec<u64>> = loads.iter().map(|&l| run(l)).collect();
+    let threaded: Vec<Vec<u64>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = loads.iter().map(|&l| scope.spawn(move || run(l))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(threaded, serial, "bit for bit");
+    assert_ne!(serial[0], serial[3]);
+}
