@@ -469,6 +469,66 @@ fn low_speed_damping_leaves_the_steady_state_alone() {
 }
 
 #[test]
+fn a_load_change_keeps_the_tread_where_it_is() {
+    // model.md §7: at standstill (nothing moves), a new load changes the contact under a tread
+    // that keeps its deformation at each x; what leaves the contact is unloaded, what enters is
+    // fresh, and the stress stays within the new friction limit.
+    let (p, base) = table6();
+    let rolling = Inputs {
+        speed_m_per_s: 2.0,
+        wheel_speed_rad_per_s: 0.95 * 2.0 / 0.2596,
+        ..base
+    };
+    let mut m = ContactModel::new(p, &rolling, Start::Steady).unwrap();
+    let still = Inputs {
+        speed_m_per_s: 0.0,
+        wheel_speed_rad_per_s: 0.0,
+        ..base
+    };
+    m.advance(1e-3, &still).unwrap();
+    let a_old = m.contact().half_length_m;
+    let before: Vec<(f64, f64)> = (0..=40)
+        .map(|k| a_old * (1.0 - k as f64 / 20.0))
+        .map(|x| (x, m.profile_at(x).stress_pa))
+        .collect();
+    let peak = before.iter().fold(0.0f64, |a, (_, t)| a.max(t.abs()));
+    for load in [2000.0, 4500.0] {
+        let mut changed = m.clone();
+        changed
+            .advance(
+                1e-3,
+                &Inputs {
+                    load_n: load,
+                    ..still
+                },
+            )
+            .unwrap();
+        let contact = *changed.contact();
+        let limit = |x: f64| p.friction.static_limit() * contact.pressure.at(x);
+        // Two slots off the edges, where the fields are smooth enough to interpolate.
+        let slot = 2.0 * contact.half_length_m / p.element_count as f64;
+        let inner = contact.half_length_m.min(a_old) - 2.0 * slot;
+        for &(x, tau) in &before {
+            let now = changed.profile_at(x).stress_pa;
+            if x.abs() >= contact.half_length_m {
+                assert_eq!(now, 0.0, "outside the new contact");
+            } else if x.abs() < inner {
+                let expected = tau.signum() * tau.abs().min(limit(x));
+                assert!(
+                    (now - expected).abs() < 0.03 * peak,
+                    "Fz {load}, x {x}: {now} vs {expected}"
+                );
+            }
+        }
+        if load > 3000.0 {
+            // The fresh tread at the new leading edge carries nothing.
+            let edge = 0.5 * (contact.half_length_m + a_old);
+            assert!(changed.profile_at(edge).stress_pa.abs() < 0.03 * peak);
+        }
+    }
+}
+
+#[test]
 fn lift_off_unloads_and_landing_works() {
     let (mut p, base) = table6();
     p.wheel.mode = WheelMode::Integrated;

@@ -122,6 +122,8 @@ pub struct TreadState {
     nodes_m: Vec<f64>,
     /// The contact and kinematics `nodes_m` were filled for.
     nodes_for: Option<(Contact, Kinematics)>,
+    /// Work space of [`TreadState::refresh_nodes`]'s remap, so that it allocates nothing.
+    scratch: Vec<TreadElement>,
 }
 
 /// ∫τ dx and ∫p dx over the contact with the elements' quadrature [N/m].
@@ -162,6 +164,7 @@ impl Clone for TreadState {
             phase: self.phase,
             nodes_m: self.nodes_m.clone(),
             nodes_for: self.nodes_for,
+            scratch: self.scratch.clone(),
         }
     }
 
@@ -171,6 +174,7 @@ impl Clone for TreadState {
         self.phase = source.phase;
         self.nodes_m.clone_from(&source.nodes_m);
         self.nodes_for = source.nodes_for;
+        self.scratch.clone_from(&source.scratch);
     }
 }
 
@@ -183,6 +187,7 @@ impl TreadState {
             phase,
             nodes_m: vec![0.0; n + 1],
             nodes_for: None,
+            scratch: vec![TreadElement::default(); n],
         }
     }
 
@@ -192,6 +197,7 @@ impl TreadState {
             phase: 0.0,
             nodes_m: vec![0.0; element_count + 1],
             nodes_for: None,
+            scratch: vec![TreadElement::default(); element_count],
         }
     }
 
@@ -236,11 +242,64 @@ impl TreadState {
         };
     }
 
-    /// Recomputes the node positions when the contact or kinematics changed.
+    /// Recomputes the node positions when the contact changed, and moves the tread onto the
+    /// new contact by physical position (model.md §7): a slot keeps the deformation that the
+    /// tread had at its x, slots beyond the old contact get fresh tread, and tread beyond the
+    /// new contact is unloaded.
     pub fn refresh_nodes(&mut self, contact: &Contact, kinematics: Kinematics) {
-        if self.nodes_for != Some((*contact, kinematics)) {
-            kinematics.fill_nodes(contact, &mut self.nodes_m);
-            self.nodes_for = Some((*contact, kinematics));
+        if self.nodes_for == Some((*contact, kinematics)) {
+            return;
+        }
+        let previous = self.nodes_for;
+        kinematics.fill_nodes(contact, &mut self.nodes_m);
+        self.nodes_for = Some((*contact, kinematics));
+        if let Some((old, old_kinematics)) = previous {
+            if old.is_loaded() && contact.is_loaded() && old_kinematics == kinematics {
+                self.remap(&old, kinematics);
+            }
+        }
+    }
+
+    /// The elements' states at the new slot positions, interpolated from the old contact.
+    fn remap(&mut self, old: &Contact, kinematics: Kinematics) {
+        self.scratch.copy_from_slice(&self.elements);
+        let n = self.elements.len();
+        let theta = self.phase;
+        let spacing = self.spacing();
+        let fresh = TreadElement::default();
+        for j in 0..n {
+            let x = Self::position(&self.nodes_m, j, theta);
+            if x.abs() >= old.half_length_m {
+                self.elements[j] = fresh;
+                continue;
+            }
+            // Old element k sat at fractional index k + θ; the edges at 0 and N are undeformed
+            // (the leading edge) or carry no stress (the trailing edge, p = 0).
+            let g = ((1.0 - kinematics.xi(old, x)) / spacing).clamp(0.0, n as f64);
+            let (lower, upper, weight) = if g < theta {
+                (
+                    fresh,
+                    self.scratch[0],
+                    if theta > 0.0 { g / theta } else { 1.0 },
+                )
+            } else if g >= (n - 1) as f64 + theta {
+                let last = self.scratch[n - 1];
+                (
+                    last,
+                    fresh,
+                    (g - (n - 1) as f64 - theta) / (1.0 - theta).max(f64::MIN_POSITIVE),
+                )
+            } else {
+                let k = ((g - theta).floor() as usize).min(n - 2);
+                (self.scratch[k], self.scratch[k + 1], g - theta - k as f64)
+            };
+            let nearer = if weight < 0.5 { lower } else { upper };
+            self.elements[j] = TreadElement {
+                deformation_m: lower.deformation_m
+                    + weight * (upper.deformation_m - lower.deformation_m),
+                damping_stress_pa: 0.0,
+                ..nearer
+            };
         }
     }
 
