@@ -207,6 +207,13 @@ impl March<'_> {
             }
             Kinematics::ConstantSpeed => a * xi,
         };
+        self.stuck_at(xi, x)
+    }
+
+    /// [`March::stuck`] where x(ξ) is known already (the nodes).
+    fn stuck_at(&self, xi: f64, x: f64) -> (f64, f64, f64) {
+        let c = &self.contact;
+        let a = c.half_length_m;
         let t = (1.0 - xi) / xi_rate(c, self.omega);
         let s = self.speed * t - (a - x);
         let limit = self.params.friction.static_limit() * c.pressure.at(x);
@@ -225,7 +232,7 @@ impl March<'_> {
         for k in 0..=m {
             let xi = 1.0 - k as f64 * dxi;
             if breakaway.is_none() {
-                let (_, s, margin) = self.stuck(xi);
+                let (_, s, margin) = self.stuck_at(xi, out.x_m[k]);
                 if k == 0 || margin <= 0.0 {
                     out.stress_pa[k] = kx * s;
                     out.sliding_speed_m_per_s[k] = 0.0;
