@@ -123,14 +123,6 @@ pub struct Slave {
     rollback: Option<ContactModel>,
 }
 
-const NO_RATES: Inputs = Inputs {
-    load_n: 0.0,
-    inflation_pa: 0.0,
-    speed_m_per_s: 0.0,
-    wheel_speed_rad_per_s: 0.0,
-    brake_torque_nm: 0.0,
-};
-
 /// Test builds only (`--features panic-probe`): setting this reference panics, to show that
 /// a panic inside an export becomes fmi2Fatal and a log line. Production builds have no trigger.
 #[cfg(feature = "panic-probe")]
@@ -154,14 +146,7 @@ impl Slave {
                 enabled: [true; 5],
             },
             resource_dir,
-            core: Snapshot {
-                state: MachineState::Instantiated,
-                settings: Settings::from_start_values(),
-                time_s: 0.0,
-                stop_time_s: None,
-                input_rates: NO_RATES,
-                model: None,
-            },
+            core: Snapshot::at_start(),
             outputs: None,
             rollback: None,
         }
@@ -278,13 +263,8 @@ impl Slave {
     }
 
     pub fn reset(&mut self) -> FmiResult {
-        self.core.state = MachineState::Instantiated;
-        self.core.settings = Settings::from_start_values();
-        self.core.time_s = 0.0;
-        self.core.stop_time_s = None;
-        self.core.model = None;
+        self.core = Snapshot::at_start();
         self.outputs = None;
-        self.core.input_rates = NO_RATES;
         self.log(Status::Ok, Category::Events, "reset to the start values");
         Ok(Status::Ok)
     }
@@ -565,7 +545,7 @@ impl Slave {
         if ramped {
             // The inputs went on linearly to the end of the step; the rates are used up.
             self.core.settings.inputs = end;
-            self.core.input_rates = NO_RATES;
+            self.core.input_rates = Inputs::default();
         }
         Ok(Status::Ok)
     }

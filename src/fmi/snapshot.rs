@@ -34,6 +34,20 @@ pub struct Snapshot {
     pub model: Option<ContactModel>,
 }
 
+impl Snapshot {
+    /// A new instance: instantiated, with the model description's start values.
+    pub fn at_start() -> Snapshot {
+        Snapshot {
+            state: MachineState::Instantiated,
+            settings: Settings::from_start_values(),
+            time_s: 0.0,
+            stop_time_s: None,
+            input_rates: Inputs::default(),
+            model: None,
+        }
+    }
+}
+
 impl Clone for Snapshot {
     fn clone(&self) -> Self {
         Snapshot {

@@ -152,8 +152,8 @@ impl ModelParams {
     }
 }
 
-/// What the unit is driven with over a step.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+/// What the unit is driven with over a step (all zero by `Default`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     /// Fz, vertical load; ≤ 0 is a wheel off the ground [N].
     pub load_n: f64,
