@@ -646,6 +646,25 @@ pub fn generate(md: &ModelDescription, guid: &str) -> String {
             .and_then(|d| d.step_size)
             .unwrap_or(1e-3)
     );
+    // Enumeration items, as `<TYPE>_<ITEM>` constants: `KINEMATICS_CONSTANT_SPEED`.
+    let _ = writeln!(
+        s,
+        "\n/// Enumeration item values of the TypeDefinitions.\npub mod items {{"
+    );
+    for t in &md.type_definitions.simple_types {
+        if let Some(e) = &t.enumeration {
+            for item in &e.items {
+                let _ = writeln!(
+                    s,
+                    "    pub const {}_{}: i32 = {};",
+                    screaming(&t.name),
+                    screaming(&item.name),
+                    item.value
+                );
+            }
+        }
+    }
+    let _ = writeln!(s, "}}");
     let mut by_type: BTreeMap<&str, Vec<&ScalarVariable>> = BTreeMap::new();
     for v in &md.model_variables.variables {
         let (base, _) = v.base_type().expect("checked");
@@ -732,6 +751,18 @@ pub fn generate(md: &ModelDescription, guid: &str) -> String {
         let _ = writeln!(s, "        _ => None,\n    }}\n}}");
     }
     s
+}
+
+/// `constantSpeed` → `CONSTANT_SPEED`, `PressureShape` → `PRESSURE_SHAPE`.
+fn screaming(name: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_uppercase() && i > 0 {
+            out.push('_');
+        }
+        out.extend(c.to_uppercase());
+    }
+    out
 }
 
 fn capitalise(s: &str) -> String {

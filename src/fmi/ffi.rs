@@ -4,6 +4,9 @@
 //! into a `&mut Slave` (NULL → fmi2Error), checks the call against the state mask of
 //! [`super::state::allowed`], runs the body inside `catch_unwind` (a panic becomes
 //! fmi2Fatal and a log line) and logs the failure a body returns.
+//!
+//! The four functions without an instance (fmi2GetTypesPlatform, fmi2GetVersion, fmi2Instantiate,
+//! fmi2FreeInstance) are written out below, with the same catch_unwind where they run code.
 
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};

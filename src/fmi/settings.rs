@@ -1,7 +1,7 @@
 //! The values of parameters and inputs, mapped onto the physics types.
 
 use super::description::{
-    BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES, INTEGER_VARIABLES,
+    items, BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES, INTEGER_VARIABLES,
     REAL_VARIABLES,
 };
 use crate::physics::{
@@ -35,12 +35,12 @@ impl Settings {
             tire: physics.tire,
             tread_stiffness_n_per_m3: physics.tread_stiffness_n_per_m3,
             element_count: physics.element_count as i32,
-            kinematics: 1,
-            pressure_shape: 1,
+            kinematics: items::KINEMATICS_RIGID_ROTATION,
+            pressure_shape: items::PRESSURE_SHAPE_PARABOLIC,
             pressure_limit_pa: 0.0,
             friction: physics.friction,
-            friction_law: 1,
-            wheel_mode: 1,
+            friction_law: items::FRICTION_LAW_LINEAR,
+            wheel_mode: items::WHEEL_MODE_PRESCRIBED,
             wheel_inertia_kg_m2: physics.wheel.inertia_kg_m2,
             damping: physics.damping,
             steady_start: true,
@@ -130,12 +130,12 @@ impl Settings {
             tire: self.tire,
             tread_stiffness_n_per_m3: self.tread_stiffness_n_per_m3,
             element_count: self.element_count.max(0) as usize,
-            kinematics: if self.kinematics == 2 {
+            kinematics: if self.kinematics == items::KINEMATICS_CONSTANT_SPEED {
                 Kinematics::ConstantSpeed
             } else {
                 Kinematics::RigidRotation
             },
-            pressure: if self.pressure_shape == 2 {
+            pressure: if self.pressure_shape == items::PRESSURE_SHAPE_LIMITED {
                 PressureShape::Limited {
                     limit_pa: self.pressure_limit_pa,
                 }
@@ -143,7 +143,7 @@ impl Settings {
                 PressureShape::Parabolic
             },
             friction: FrictionParams {
-                law: if self.friction_law == 2 {
+                law: if self.friction_law == items::FRICTION_LAW_EXPONENTIAL {
                     FrictionLaw::Exponential
                 } else {
                     FrictionLaw::Linear
@@ -151,7 +151,7 @@ impl Settings {
                 ..self.friction
             },
             wheel: WheelParams {
-                mode: if self.wheel_mode == 2 {
+                mode: if self.wheel_mode == items::WHEEL_MODE_INTEGRATED {
                     WheelMode::Integrated
                 } else {
                     WheelMode::Prescribed
