@@ -4,5 +4,8 @@
 //! - [`physics`]: the model, safe Rust with no FMI knowledge.
 //! - `fmi`: the FMU around it; its `ffi` module is the only unsafe code.
 
+// Units are written in brackets, [m] or [N/m³], which rustdoc would take for links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 pub mod fmi;
 pub mod physics;
