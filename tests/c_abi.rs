@@ -384,3 +384,58 @@ fn four_threads_with_four_instances_equal_a_serial_run() {
     assert_eq!(threaded, serial, "bit for bit");
     assert_ne!(serial[0], serial[3]);
 }
+
+#[test]
+fn the_library_needs_nothing_newer_than_glibc_2_17() {
+    let out = std::process::Command::new("objdump")
+        .arg("-T")
+        .arg(library_path())
+        .output()
+        .expect("objdump");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let newest = text
+        .split("GLIBC_")
+        .skip(1)
+        .filter_map(|rest| {
+            let version: String = rest
+                .chars()
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
+                .collect();
+            let mut parts = version.split('.').map(|p| p.parse::<u32>().unwrap_or(0));
+            Some((parts.next()?, parts.next().unwrap_or(0)))
+        })
+        .max()
+        .expect("versioned glibc symbols");
+    assert!(
+        newest <= (2, 17),
+        "the packaged library needs glibc {}.{}",
+        newest.0,
+        newest.1
+    );
+    // And only the C runtime: libc, libm, libgcc_s (the unwinder).
+    let dynamic = std::process::Command::new("objdump")
+        .arg("-p")
+        .arg(library_path())
+        .output()
+        .expect("objdump");
+    let needed: Vec<String> = String::from_utf8_lossy(&dynamic.stdout)
+        .lines()
+        .filter(|l| l.trim_start().starts_with("NEEDED"))
+        .filter_map(|l| l.split_whitespace().nth(1).map(String::from))
+        .collect();
+    for lib in &needed {
+        assert!(
+            [
+                "libc.so.6",
+                "libm.so.6",
+                "libgcc_s.so.1",
+                "ld-linux-x86-64.so.2",
+                "libpthread.so.0",
+                "libdl.so.2",
+                "librt.so.1"
+            ]
+            .contains(&lib.as_str()),
+            "unexpected dependency {lib} in {needed:?}"
+        );
+    }
+}

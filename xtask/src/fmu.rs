@@ -27,38 +27,91 @@ pub fn package() -> Result<PathBuf> {
     Ok(fmu)
 }
 
-/// `cargo build --release --lib --package brake-contact`, to be completed.
-fn build_library() -> std::process::Command {
-    let mut cmd = crate::cargo();
-    cmd.args(["build", "--release", "--lib", "--package", "brake-contact"]);
-    cmd
-}
-
-/// The test-only build with `--features panic-probe`, in its own target directory so that it
-/// never mixes with the packaged library.
+/// The test-only build with `--features panic-probe`, linked exactly like the packaged one
+/// (so that its unwinding is the packaged library's), in its own target directory.
 pub fn panic_probe_library() -> Result<PathBuf> {
     let target = root().join("target").join("panic-probe");
-    let status = build_library()
+    let status = zigbuild_command()?
         .args(["--features", "panic-probe", "--target-dir"])
         .arg(&target)
         .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+        .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
     if !status.success() {
-        return Err("cargo build of the panic-probe library failed".into());
+        return Err("cargo zigbuild of the panic-probe library failed".into());
     }
-    Ok(target.join("release").join("libbrake_contact.so"))
+    Ok(target
+        .join(HOST_TRIPLE)
+        .join("release")
+        .join("libbrake_contact.so"))
 }
 
-/// `cargo build --release --lib`, reading the cdylib path and the build script's OUT_DIR
-/// from cargo's JSON messages.
+/// The glibc the packaged library is linked against: old enough for RHEL 7 and Ubuntu 14.04
+/// and everything since. A build on the developer's own Debian would need glibc ≥ 2.34.
+const GLIBC_BASELINE: &str = "2.17";
+const HOST_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+const CARGO_ZIGBUILD_VERSION: &str = "0.24.1";
+
+/// cargo-zigbuild, installed once into target/tools; zig itself comes from the `ziglang`
+/// package in .venv (scripts/requirements.txt).
+fn zigbuild() -> Result<(PathBuf, PathBuf)> {
+    let tools = root().join("target").join("tools");
+    let tool = tools.join("bin").join("cargo-zigbuild");
+    if !tool.exists() {
+        crate::run(
+            crate::cargo()
+                .args([
+                    "install",
+                    "--locked",
+                    "--quiet",
+                    "cargo-zigbuild",
+                    "--version",
+                    CARGO_ZIGBUILD_VERSION,
+                    "--root",
+                ])
+                .arg(&tools),
+        )?;
+    }
+    let python = crate::python::venv()?;
+    let venv_bin = python
+        .parent()
+        .ok_or("the venv's python has no folder")?
+        .to_path_buf();
+    Ok((tool, venv_bin))
+}
+
+/// `cargo zigbuild --release --lib --package brake-contact` for glibc GLIBC_BASELINE, to be
+/// completed.
+fn zigbuild_command() -> Result<std::process::Command> {
+    let (tool, venv_bin) = zigbuild()?;
+    let path = std::env::join_paths(std::iter::once(venv_bin).chain(std::env::split_paths(
+        &std::env::var_os("PATH").unwrap_or_default(),
+    )))
+    .map_err(|e| e.to_string())?;
+    let mut cmd = std::process::Command::new(tool);
+    cmd.current_dir(root())
+        .env("PATH", path)
+        .args([
+            "zigbuild",
+            "--release",
+            "--lib",
+            "--package",
+            "brake-contact",
+            "--target",
+        ])
+        .arg(format!("{HOST_TRIPLE}.{GLIBC_BASELINE}"));
+    Ok(cmd)
+}
+
+/// The packaged library, reading the cdylib path and the build script's OUT_DIR from cargo's
+/// JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {
-    let output = build_library()
+    let output = zigbuild_command()?
         .arg("--message-format=json-render-diagnostics")
         .stderr(Stdio::inherit())
         .output()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !output.status.success() {
-        return Err("cargo build of the FMU library failed".into());
+        return Err("cargo zigbuild of the FMU library failed".into());
     }
     let mut library = None;
     let mut out_dir = None;
