@@ -2,8 +2,10 @@
 //! mismatched lengths, wrong states, huge and non-finite values. No crash, no hang, no panic
 //! (fmi2Fatal), and every status is one the standard allows.
 //!
-//! `cargo xtask test` runs 100 000 calls with a fixed seed. A longer soak:
-//! `FUZZ_CALLS=5000000 FUZZ_SEED=<n> cargo test --release --test c_abi_fuzz -- --nocapture`.
+//! `cargo xtask test` runs 100 000 calls with a fixed seed, and 16 proptest-drawn seeds of 2000
+//! calls each. Longer soaks: `FUZZ_CALLS=20000000 FUZZ_SEED=<n> cargo test --release --test
+//! c_abi_fuzz -- --nocapture`, or `PROPTEST_CASES=10000 cargo test --release --test c_abi_fuzz
+//! soak` (after `cargo xtask fmu`).
 
 mod common;
 
@@ -83,6 +85,36 @@ fn random_call_sequences_never_crash_and_return_legal_statuses() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(0x5EED_BEEF);
     let api = Api::load();
+    let counts = call_sequence(&api, seed, calls);
+    println!(
+        "{calls} calls, seed {seed}: ok {}, warning {}, discard {}, error {}",
+        counts[0], counts[1], counts[2], counts[3]
+    );
+    assert!(
+        counts[OK as usize] > calls / 10,
+        "the sequence must also reach working states"
+    );
+}
+
+mod soak {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        // Each case is a fresh sequence of 2000 calls from a proptest-drawn seed; a longer
+        // soak raises the case count: PROPTEST_CASES=10000 (20 000 000 calls).
+        #![proptest_config(ProptestConfig::with_cases(16))]
+        #[test]
+        fn any_seed_gives_a_legal_sequence(seed in any::<u64>()) {
+            let api = Api::load();
+            let counts = call_sequence(&api, seed, 2000);
+            prop_assert_eq!(counts[FATAL as usize], 0);
+        }
+    }
+}
+
+/// Runs `calls` random calls from `seed`, asserting on every status; returns the status counts.
+fn call_sequence(api: &Api, seed: u64, calls: usize) -> [usize; 6] {
     let variables = variables();
     let mut references: Vec<u32> = variables.iter().map(|v| v.1).collect();
     references.extend([9999, u32::MAX, 99, 2000]);
@@ -276,12 +308,5 @@ fn random_call_sequences_never_crash_and_return_legal_statuses() {
             }
         }
     }
-    println!(
-        "{calls} calls, seed {seed}: ok {}, warning {}, discard {}, error {}",
-        counts[0], counts[1], counts[2], counts[3]
-    );
-    assert!(
-        counts[OK as usize] > calls / 10,
-        "the sequence must also reach working states"
-    );
+    counts
 }
