@@ -55,6 +55,18 @@ impl Kinematics {
         }
     }
 
+    /// x of a point ξ (the node map, evaluated directly).
+    pub fn x(self, contact: &Contact, xi: f64) -> f64 {
+        let a = contact.half_length_m;
+        match self {
+            Kinematics::RigidRotation => {
+                let h = contact.loaded_radius_m;
+                h * (xi * (a / h).atan()).tan()
+            }
+            Kinematics::ConstantSpeed => a * xi,
+        }
+    }
+
     /// ξ of a point x (inverse of the node map).
     pub fn xi(self, contact: &Contact, x_m: f64) -> f64 {
         let a = contact.half_length_m;

@@ -189,6 +189,16 @@ impl Inputs {
         non_negative("Tb", self.brake_torque_nm)
     }
 
+    /// +1 when the tread travels from +a to −a (forward spin), −1 the other way: the sign of
+    /// ω, or of V for a locked wheel (+1 when both are zero).
+    pub fn travel_direction(&self) -> f64 {
+        match self.wheel_speed_rad_per_s {
+            w if w != 0.0 => w.signum(),
+            _ if self.speed_m_per_s != 0.0 => self.speed_m_per_s.signum(),
+            _ => 1.0,
+        }
+    }
+
     fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
         let l = |a: f64, b: f64| a + s * (b - a);
         Inputs {
@@ -387,11 +397,7 @@ impl ContactModel {
             initial.load_n,
             initial.inflation_pa,
         )?;
-        let direction = match initial.wheel_speed_rad_per_s {
-            w if w != 0.0 => w.signum(),
-            _ if initial.speed_m_per_s != 0.0 => initial.speed_m_per_s.signum(),
-            _ => 1.0,
-        };
+        let direction = initial.travel_direction();
         let mut model = ContactModel {
             params,
             tread: TreadState::new(params.element_count),

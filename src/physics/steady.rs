@@ -6,7 +6,7 @@
 
 use super::error::ContactError;
 use super::geometry::Contact;
-use super::kinematics::{xi_rate, Kinematics};
+use super::kinematics::xi_rate;
 use super::model::{Inputs, ModelParams};
 use super::tread::{TreadElement, TreadLaw};
 
@@ -79,11 +79,7 @@ pub fn solve_into(
         inputs.inflation_pa,
     )?;
     let omega = inputs.wheel_speed_rad_per_s;
-    let direction = match omega {
-        w if w != 0.0 => w.signum(),
-        _ if inputs.speed_m_per_s != 0.0 => inputs.speed_m_per_s.signum(),
-        _ => 1.0,
-    };
+    let direction = inputs.travel_direction();
     let march = March {
         params,
         contact,
@@ -199,15 +195,7 @@ impl March<'_> {
 
     /// Eq. 13: s = V·t − (a − x), t the time since entry; and the margin g = Kx·|s| − μ0·p.
     fn stuck(&self, xi: f64) -> (f64, f64, f64) {
-        let c = &self.contact;
-        let a = c.half_length_m;
-        let x = match self.params.kinematics {
-            Kinematics::RigidRotation => {
-                c.loaded_radius_m * (xi * (a / c.loaded_radius_m).atan()).tan()
-            }
-            Kinematics::ConstantSpeed => a * xi,
-        };
-        self.stuck_at(xi, x)
+        self.stuck_at(xi, self.params.kinematics.x(&self.contact, xi))
     }
 
     /// [`March::stuck`] where x(ξ) is known already (the nodes).
