@@ -349,24 +349,19 @@ impl Slave {
     }
 
     fn check_value<V>(function: &str, info: &VariableInfo<V>, value: f64) -> FmiResult<()> {
-        if !value.is_finite() {
-            return Err(Failure::error(format!(
-                "{function}: {} = {value} rejected: not a finite number; valid range {} {}; the value stays {}",
-                info.name,
-                info.range_text(),
-                info.unit,
-                "unchanged"
-            )));
-        }
-        if !info.in_range(value) {
-            return Err(Failure::error(format!(
-                "{function}: {} = {value} rejected: outside the valid range {} {}; the value stays unchanged",
-                info.name,
-                info.range_text(),
-                info.unit
-            )));
-        }
-        Ok(())
+        let why = if !value.is_finite() {
+            "not a finite number"
+        } else if !info.in_range(value) {
+            "outside the valid range"
+        } else {
+            return Ok(());
+        };
+        Err(Failure::error(format!(
+            "{function}: {} = {value} rejected: {why}; valid range {} {}; the value stays unchanged",
+            info.name,
+            info.range_text(),
+            info.unit
+        )))
     }
 
     /// Applies all values to a copy, checks it, then commits: a rejected call changes nothing.

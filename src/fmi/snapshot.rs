@@ -78,17 +78,6 @@ struct Wire {
     model: Option<crate::physics::model::ModelState>,
 }
 
-const STATES: [MachineState; 8] = [
-    MachineState::Instantiated,
-    MachineState::InitializationMode,
-    MachineState::StepComplete,
-    MachineState::StepFailed,
-    MachineState::StepCanceled,
-    MachineState::Terminated,
-    MachineState::Error,
-    MachineState::Fatal,
-];
-
 pub fn serialize(snapshot: &Snapshot) -> Vec<u8> {
     let wire = Wire {
         state: snapshot.state.bit(),
@@ -152,9 +141,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     }
     let wire: Wire = postcard::from_bytes(&body[HEADER_LEN..])
         .map_err(|e| format!("undecodable payload: {e}"))?;
-    let state = STATES
-        .into_iter()
-        .find(|s| s.bit() == wire.state)
+    let state = MachineState::from_bit(wire.state)
         .ok_or_else(|| format!("unknown machine state {}", wire.state))?;
     let model = wire
         .model

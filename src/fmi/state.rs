@@ -17,6 +17,23 @@ impl MachineState {
         self as u32
     }
 
+    /// The state whose bit this is, for states read back from a serialized FMU state.
+    pub fn from_bit(bit: u32) -> Option<MachineState> {
+        use MachineState::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .into_iter()
+        .find(|s| s.bit() == bit)
+    }
+
     pub fn allows(self, mask: u32) -> bool {
         self.bit() & mask != 0
     }
