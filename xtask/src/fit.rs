@@ -271,32 +271,7 @@ pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result
     let widths: Vec<f64> = rows.iter().map(|r| r.width_m).collect();
     let mean_width = widths.iter().sum::<f64>() / n as f64;
     let sd = (widths.iter().map(|w| (w - mean_width).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
-    let tire = brake_contact::physics::TireParams {
-        free_radius_m,
-        contact_width_m: mean_width,
-        deflection_c1_m2_per_n: c1,
-        deflection_c2_per_m: c2,
-        carcass_rigidity_pa,
-        length_coeff_a: ab[0],
-        length_coeff_b_per_m: ab[1],
-    };
-    let mut residuals = Vec::with_capacity(n);
-    for r in rows {
-        let d = tire
-            .deflection_m(r.load_n, r.pressure_pa)
-            .map_err(|e| format!("line {}: {e}", r.line))?;
-        let l = tire
-            .contact_length_m(r.deflection_m)
-            .map_err(|e| format!("line {}: {e}", r.line))?;
-        residuals.push((r.line, d - r.deflection_m, l - r.length_m));
-    }
-    let rms = |f: &dyn Fn(&(usize, f64, f64)) -> f64| {
-        (residuals.iter().map(|r| f(r).powi(2)).sum::<f64>() / n as f64).sqrt()
-    };
-    let max = |f: &dyn Fn(&(usize, f64, f64)) -> f64| {
-        residuals.iter().map(|r| f(r).abs()).fold(0.0, f64::max)
-    };
-    Ok(Fit {
+    let mut fit = Fit {
         c1: Estimate {
             value: c1,
             standard_error: se_c[0],
@@ -319,12 +294,36 @@ pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result
         },
         free_radius_m,
         carcass_rigidity_pa,
-        rms_deflection_m: rms(&|r| r.1),
-        max_deflection_m: max(&|r| r.1),
-        rms_length_m: rms(&|r| r.2),
-        max_length_m: max(&|r| r.2),
-        residuals,
-    })
+        residuals: Vec::with_capacity(n),
+        rms_deflection_m: 0.0,
+        max_deflection_m: 0.0,
+        rms_length_m: 0.0,
+        max_length_m: 0.0,
+    };
+    // Residuals of the fitted tire through the physics core's own Eq. 2 and Eq. 3.
+    let tire = fit.tire();
+    for r in rows {
+        let d = tire
+            .deflection_m(r.load_n, r.pressure_pa)
+            .map_err(|e| format!("line {}: {e}", r.line))?;
+        let l = tire
+            .contact_length_m(r.deflection_m)
+            .map_err(|e| format!("line {}: {e}", r.line))?;
+        fit.residuals
+            .push((r.line, d - r.deflection_m, l - r.length_m));
+    }
+    let rms = |v: &dyn Fn(&(usize, f64, f64)) -> f64| {
+        (fit.residuals.iter().map(|r| v(r).powi(2)).sum::<f64>() / n as f64).sqrt()
+    };
+    let max = |v: &dyn Fn(&(usize, f64, f64)) -> f64| {
+        fit.residuals.iter().map(|r| v(r).abs()).fold(0.0, f64::max)
+    };
+    let (rms_d, max_d, rms_l, max_l) = (rms(&|r| r.1), max(&|r| r.1), rms(&|r| r.2), max(&|r| r.2));
+    fit.rms_deflection_m = rms_d;
+    fit.max_deflection_m = max_d;
+    fit.rms_length_m = rms_l;
+    fit.max_length_m = max_l;
+    Ok(fit)
 }
 
 impl Fit {
