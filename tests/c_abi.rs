@@ -75,9 +75,14 @@ fn instantiate_refuses_bad_arguments() {
             "NULL logger"
         );
     }
-    // Model exchange is refused.
-    let inst = Instance::new(&api, "ok");
-    drop(inst);
+    let log = Instance::with_type(&api, "me", &guid(), 0)
+        .err()
+        .expect("model exchange → NULL");
+    assert!(
+        log.text().contains("co-simulation FMU only"),
+        "{}",
+        log.text()
+    );
 }
 
 #[test]

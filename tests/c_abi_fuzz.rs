@@ -141,7 +141,7 @@ fn call_sequence(api: &Api, seed: u64, calls: usize) -> [usize; 6] {
                 guid()
             };
             slots[slot_index].instance =
-                Instance::with_guid(&api, &format!("fuzz{slot_index}"), &guid).ok();
+                Instance::with_guid(api, &format!("fuzz{slot_index}"), &guid).ok();
             continue;
         }
         let slot = &mut slots[slot_index];

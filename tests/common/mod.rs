@@ -186,6 +186,16 @@ impl<'a> Instance<'a> {
     }
 
     pub fn with_guid(api: &'a Api, name: &str, guid: &str) -> Result<Instance<'a>, Box<Log>> {
+        Self::with_type(api, name, guid, 1)
+    }
+
+    /// fmuType 1 is co-simulation, 0 model exchange.
+    pub fn with_type(
+        api: &'a Api,
+        name: &str,
+        guid: &str,
+        fmu_type: c_int,
+    ) -> Result<Instance<'a>, Box<Log>> {
         let log = Box::new(Log::default());
         let callbacks = Box::new(CallbackFunctions {
             logger: record as *const c_void,
@@ -200,7 +210,7 @@ impl<'a> Instance<'a> {
         let c = unsafe {
             (api.fmi2Instantiate)(
                 name.as_ptr(),
-                1,
+                fmu_type,
                 guid.as_ptr(),
                 uri.as_ptr(),
                 &*callbacks,
