@@ -418,9 +418,10 @@ fn integrated_wheel_converges_for_long_steps_at_every_speed() {
 }
 
 #[test]
-fn without_low_speed_damping_the_slow_torsional_mode_persists_but_does_not_grow() {
+fn without_low_speed_damping_the_slow_torsional_mode_decays_only_slowly() {
     // The paper's model as printed (the README's limitation, measured): at 0.5 m/s a sudden
-    // brake near lock leaves an oscillation that neither dies out nor grows.
+    // brake near lock leaves an oscillation that the tread's transit damps over seconds. (With
+    // the old re-stick rule, which let a tip slide against the drag, it never died out.)
     let (mut p, base) = table6();
     p.wheel.mode = WheelMode::Integrated;
     p.damping.time_s = 0.0;
@@ -431,9 +432,25 @@ fn without_low_speed_damping_the_slow_torsional_mode_persists_but_does_not_grow(
         brake_torque_nm: 0.9 * 0.999 * 3000.0 * c.loaded_radius_m,
         ..base
     };
-    let (lo, hi, _) = spin_history(&p, &inputs, free, 1e-3);
-    assert!(hi - lo > 0.1 * free, "undamped: {}", hi - lo);
-    assert!(hi - lo < 0.5 * free, "bounded: {}", hi - lo);
+    let start = Inputs {
+        wheel_speed_rad_per_s: free,
+        ..inputs
+    };
+    let mut m = ContactModel::new(p, &start, Start::Steady).unwrap();
+    let mut amplitude = Vec::new();
+    for _second in 0..8 {
+        let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+        for _ in 0..1000 {
+            m.advance(1e-3, &inputs).unwrap();
+            let w = m.wheel_speed_rad_per_s();
+            lo = lo.min(w);
+            hi = hi.max(w);
+        }
+        amplitude.push(hi - lo);
+    }
+    assert!(amplitude[3] > 0.03 * free, "still there after 4 s: {amplitude:?}");
+    assert!(amplitude[7] < 0.5 * amplitude[3], "but decaying: {amplitude:?}");
+    assert!(amplitude.windows(2).skip(1).all(|w| w[1] < w[0]), "{amplitude:?}");
 }
 
 #[test]

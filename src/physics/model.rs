@@ -377,7 +377,7 @@ impl ContactModel {
             state.inputs.inflation_pa,
         )?;
         let mut tread = TreadState::from_parts(state.elements, state.phase);
-        tread.refresh_nodes(&contact, p.kinematics);
+        tread.refresh_nodes(&contact, p.kinematics, &p.tread_law());
         Ok(ContactModel {
             params: p,
             tread,
@@ -406,7 +406,9 @@ impl ContactModel {
             inputs: *initial,
             contact,
         };
-        model.tread.refresh_nodes(&contact, params.kinematics);
+        model
+            .tread
+            .refresh_nodes(&contact, params.kinematics, &params.tread_law());
         if start == Start::Steady {
             model.settle();
         }
@@ -553,7 +555,7 @@ impl ContactModel {
         // Leave the contact (and its nodes) as the end inputs define it, so that the state is
         // a function of what `state()` saves.
         self.contact = contact_end;
-        self.tread.refresh_nodes(&contact_end, p.kinematics);
+        self.tread.refresh_nodes(&contact_end, p.kinematics, &law);
         self.inputs = *end;
         if p.wheel.mode == WheelMode::Prescribed {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
@@ -642,20 +644,26 @@ impl ContactModel {
         let mut stuck_length = 0.0;
         let mut power = 0.0;
         let mut max_slide: f64 = 0.0;
-        let mut first_sliding = None;
-        for (j, e) in elements.iter().enumerate() {
-            let width = self.tread.slot_width(j);
+        let mut last_stuck = None;
+        let mut total_weight = 0.0;
+        self.tread.for_each_weight(|j, _, width| {
+            let e = &elements[j];
+            total_weight += width;
             if e.is_sliding() {
-                first_sliding.get_or_insert(j);
                 power += (kx * e.deformation_m * e.sliding_velocity()).abs() * width;
                 max_slide = max_slide.max(e.sliding_speed_m_per_s);
             } else {
                 stuck_length += width;
+                last_stuck = Some(j);
             }
-        }
-        let breakaway_travel = match first_sliding {
-            Some(j) => self.tread.x_at_index(j as f64 + self.tread.phase() - 0.5),
-            None => -a,
+        });
+        // C starts the sliding zone that reaches the trailing edge: half-way past the last
+        // stuck element, the leading edge if none sticks, the trailing edge if the last sticks.
+        let n = elements.len();
+        let breakaway_travel = match last_stuck {
+            None => a,
+            Some(j) if j + 1 == n => -a,
+            Some(j) => self.tread.x_at_index(j as f64 + self.tread.phase() + 0.5),
         };
         ContactReport {
             longitudinal_force_n: fx,
@@ -683,8 +691,8 @@ impl ContactModel {
             } else {
                 0.0
             },
-            adhesion_fraction: if a > 0.0 {
-                stuck_length / (2.0 * a)
+            adhesion_fraction: if total_weight > 0.0 {
+                stuck_length / total_weight
             } else {
                 0.0
             },
@@ -748,7 +756,7 @@ impl ContactModel {
         let xi = p.kinematics.xi(c, x_travel);
         let f = (1.0 - xi) / self.tread.spacing();
         let kx = p.tread_stiffness_n_per_m3;
-        let stress = self.interpolate(f, 0.0, 0.0, |e| kx * e.deformation_m);
+        let stress = self.interpolate(f, 0.0, 0.0, |e| e.stress_pa(kx));
         let trailing_slide = self
             .tread
             .elements()

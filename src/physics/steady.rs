@@ -31,6 +31,12 @@ pub struct SteadySolution {
     pub sliding_speed_m_per_s: Vec<f64>,
     pub available_mu: Vec<f64>,
     pub stress_pa: Vec<f64>,
+    /// Whether the element sticks at each node.
+    pub stuck: Vec<bool>,
+    /// Per interval k (between nodes k − 1 and k): x and stress of a breakaway inside it, NaN
+    /// where there is none.
+    pub breakaway_x_m: Vec<f64>,
+    pub breakaway_stress_pa: Vec<f64>,
     pub totals: SteadyTotals,
 }
 
@@ -44,7 +50,10 @@ impl SteadySolution {
             slip_speed_m_per_s: v.clone(),
             sliding_speed_m_per_s: v.clone(),
             available_mu: v.clone(),
-            stress_pa: v,
+            stress_pa: v.clone(),
+            stuck: vec![false; v.len()],
+            breakaway_x_m: vec![f64::NAN; v.len()],
+            breakaway_stress_pa: v,
             totals: SteadyTotals::default(),
         }
     }
@@ -113,39 +122,33 @@ pub fn solve_into(
     } else {
         march.locked(out)
     };
-    // Trapezoid rule, split at C where the stress has a kink.
+    // Trapezoid rule, split at each breakaway, where the stress has a kink.
     let (x, tau, vs) = (&out.x_m, &out.stress_pa, &out.sliding_speed_m_per_s);
     let mut force_integral = 0.0;
     let mut power_integral = 0.0;
     let mut stuck_length = 0.0;
     for k in 1..=m {
         let width = x[k - 1] - x[k];
-        let pieces: [(f64, f64, f64); 2] = match breakaway {
-            Some(Breakaway {
-                interval,
-                x_m,
-                stress_pa,
-            }) if interval == k => [
-                (x[k - 1] - x_m, tau[k - 1], stress_pa),
-                (x_m - x[k], stress_pa, tau[k]),
-            ],
-            _ => [(width, tau[k - 1], tau[k]), (0.0, 0.0, 0.0)],
-        };
-        force_integral += pieces
-            .iter()
-            .map(|(w, t0, t1)| 0.5 * w * (t0 + t1))
-            .sum::<f64>();
-        power_integral += 0.5 * width * ((tau[k - 1] * vs[k - 1]).abs() + (tau[k] * vs[k]).abs());
-        match breakaway {
-            Some(b) if b.interval == k => stuck_length += x[k - 1] - b.x_m,
-            _ if vs[k - 1] == 0.0 && vs[k] == 0.0 => stuck_length += width,
-            _ => {}
+        let x_c = out.breakaway_x_m[k];
+        if x_c.is_nan() {
+            force_integral += 0.5 * width * (tau[k - 1] + tau[k]);
+            if out.stuck[k - 1] && out.stuck[k] {
+                stuck_length += width;
+            }
+        } else {
+            let tau_c = out.breakaway_stress_pa[k];
+            force_integral +=
+                0.5 * (x[k - 1] - x_c) * (tau[k - 1] + tau_c) + 0.5 * (x_c - x[k]) * (tau_c + tau[k]);
+            stuck_length += x[k - 1] - x_c;
         }
+        power_integral += 0.5 * width * ((tau[k - 1] * vs[k - 1]).abs() + (tau[k] * vs[k]).abs());
     }
     let a = contact.half_length_m;
     let fx = -contact.width_m * force_integral;
     let max_slide = vs.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
+    // C starts the sliding zone that reaches the trailing edge.
     let breakaway_travel = match breakaway {
+        _ if out.stuck[m] => -a,
         Some(b) => b.x_m,
         None if max_slide > 0.0 => a,
         None => -a,
@@ -174,10 +177,15 @@ pub fn solve_into(
 
 #[derive(Debug, Clone, Copy)]
 struct Breakaway {
-    /// C lies in (x[interval], x[interval − 1]].
-    interval: usize,
     x_m: f64,
-    stress_pa: f64,
+}
+
+/// Where an element last stuck, and with what deformation.
+#[derive(Debug, Clone, Copy)]
+struct Stuck {
+    xi: f64,
+    x_m: f64,
+    deformation_m: f64,
 }
 
 /// The travel frame (ω ≥ 0) quantities of one solve.
@@ -193,44 +201,54 @@ impl March<'_> {
         TreadLaw::new(self.params.tread_stiffness_n_per_m3, &self.params.friction)
     }
 
-    /// Eq. 13: s = V·t − (a − x), t the time since entry; and the margin g = Kx·|s| − μ0·p.
-    fn stuck(&self, xi: f64) -> (f64, f64, f64) {
-        self.stuck_at(xi, self.params.kinematics.x(&self.contact, xi))
+    /// Eq. 13 from a point where the element stuck with deformation e_ref: s = e_ref +
+    /// V·(t − t_ref) − (x_ref − x), t the time since entry; and the margin g = Kx·|s| − μ0·p.
+    fn stuck(&self, from: Stuck, xi: f64) -> (f64, f64, f64) {
+        self.stuck_at(from, xi, self.params.kinematics.x(&self.contact, xi))
     }
 
     /// [`March::stuck`] where x(ξ) is known already (the nodes).
-    fn stuck_at(&self, xi: f64, x: f64) -> (f64, f64, f64) {
+    fn stuck_at(&self, from: Stuck, xi: f64, x: f64) -> (f64, f64, f64) {
         let c = &self.contact;
-        let a = c.half_length_m;
-        let t = (1.0 - xi) / xi_rate(c, self.omega);
-        let s = self.speed * t - (a - x);
+        let t = (from.xi - xi) / xi_rate(c, self.omega);
+        let s = from.deformation_m + self.speed * t - (from.x_m - x);
         let limit = self.params.friction.static_limit() * c.pressure.at(x);
         (x, s, self.params.tread_stiffness_n_per_m3 * s.abs() - limit)
     }
 
+    /// Marches one element from the leading edge: closed-form adhesion (Eq. 13) with each
+    /// breakaway found by root-finding, Eq. 19 sliding node to node with the tread's return
+    /// mapping, which also decides where it sticks again. Returns the last breakaway.
     fn rolling(&self, out: &mut SteadySolution) -> Option<Breakaway> {
         let m = out.intervals();
         let kx = self.params.tread_stiffness_n_per_m3;
         let law = self.law();
         let dxi = 2.0 / m as f64;
         let dt = dxi / xi_rate(&self.contact, self.omega);
-        let mut breakaway = None;
+        let mut last_breakaway = None;
+        let mut stuck = Some(Stuck {
+            xi: 1.0,
+            x_m: out.x_m[0],
+            deformation_m: 0.0,
+        });
         let mut element = TreadElement::default();
         let mut previous_margin = 0.0;
         for k in 0..=m {
+            out.breakaway_x_m[k] = f64::NAN;
             let xi = 1.0 - k as f64 * dxi;
-            if breakaway.is_none() {
-                let (_, s, margin) = self.stuck_at(xi, out.x_m[k]);
+            if let Some(from) = stuck {
+                let (_, s, margin) = self.stuck_at(from, xi, out.x_m[k]);
                 if k == 0 || margin <= 0.0 {
+                    out.stuck[k] = true;
                     out.stress_pa[k] = kx * s;
                     out.sliding_speed_m_per_s[k] = 0.0;
                     out.available_mu[k] = self.params.friction.static_limit();
                     previous_margin = margin;
                     continue;
                 }
-                // C is in this interval: find it, then slide from it to node k.
-                let xi_c = self.find_breakaway(xi + dxi, previous_margin, xi, margin);
-                let (x_c, s_c, _) = self.stuck(xi_c);
+                // A breakaway in this interval: find it, then slide from it to node k.
+                let xi_c = self.find_breakaway(from, xi + dxi, previous_margin, xi, margin);
+                let (x_c, s_c, _) = self.stuck(from, xi_c);
                 let stress_c = self.params.friction.static_limit()
                     * self.contact.pressure.at(x_c)
                     * s_c.signum();
@@ -245,15 +263,21 @@ impl March<'_> {
                     let slip = self.speed - (x_c - out.x_m[k]) / dt_c;
                     element.step(slip, dt_c, out.pressure_pa[k], &law);
                 }
-                breakaway = Some(Breakaway {
-                    interval: k,
-                    x_m: x_c,
-                    stress_pa: stress_c,
-                });
+                out.breakaway_x_m[k] = x_c;
+                out.breakaway_stress_pa[k] = stress_c;
+                last_breakaway = Some(Breakaway { x_m: x_c });
             } else {
                 let slip = self.speed - (out.x_m[k - 1] - out.x_m[k]) / dt;
                 element.step(slip, dt, out.pressure_pa[k], &law);
             }
+            stuck = (!element.is_sliding()).then_some(Stuck {
+                xi,
+                x_m: out.x_m[k],
+                deformation_m: element.deformation_m,
+            });
+            out.stuck[k] = stuck.is_some();
+            previous_margin = kx * element.deformation_m.abs()
+                - self.params.friction.static_limit() * out.pressure_pa[k];
             out.stress_pa[k] = kx * element.deformation_m;
             out.sliding_speed_m_per_s[k] = element.sliding_velocity();
             out.available_mu[k] = self
@@ -261,12 +285,13 @@ impl March<'_> {
                 .friction
                 .coefficient(element.sliding_speed_m_per_s);
         }
-        breakaway
+        last_breakaway
     }
 
     /// Regula falsi (Illinois) on the margin between ξ_lead (margin ≤ 0) and ξ_trail (> 0).
     fn find_breakaway(
         &self,
+        from: Stuck,
         xi_lead: f64,
         margin_lead: f64,
         xi_trail: f64,
@@ -276,7 +301,7 @@ impl March<'_> {
         if g_hi >= 0.0 {
             // Margin 0 at the leading edge itself: C is the edge if the margin grows from it.
             let probe = xi_lead - 1e-9 * (xi_lead - xi_trail);
-            let (_, _, g) = self.stuck(probe);
+            let (_, _, g) = self.stuck(from, probe);
             if g > 0.0 {
                 return xi_lead;
             }
@@ -286,7 +311,7 @@ impl March<'_> {
         let mut side = 0;
         for _ in 0..30 {
             let mid = lo - g_lo * (hi - lo) / (g_hi - g_lo);
-            let (_, _, g) = self.stuck(mid);
+            let (_, _, g) = self.stuck(from, mid);
             if g > 0.0 {
                 lo = mid;
                 g_lo = g;
@@ -320,6 +345,8 @@ impl March<'_> {
             0.0
         };
         for k in 0..out.x_m.len() {
+            out.stuck[k] = self.speed == 0.0;
+            out.breakaway_x_m[k] = f64::NAN;
             out.sliding_speed_m_per_s[k] = self.speed;
             out.available_mu[k] = f.coefficient(self.speed);
             out.stress_pa[k] = direction * f.coefficient(self.speed) * out.pressure_pa[k];

@@ -39,6 +39,19 @@ impl<'a> TreadLaw<'a> {
             stick_limit_m_per_pa: friction.static_limit() / stiffness_n_per_m3,
         }
     }
+
+    /// Eq. 19: β·p·dVs/dt = Kx·(drag − Vs), solved exactly with the coefficients frozen over
+    /// `dt` (β = −dμ/dVs of the law at the start), so it stays stable as p → 0.
+    #[inline]
+    fn relaxed_sliding_speed(&self, start: f64, drag: f64, dt: f64, pressure_pa: f64) -> f64 {
+        let relaxation_s =
+            self.friction.decay_slope_s_per_m(start) * pressure_pa / self.stiffness_n_per_m3;
+        if relaxation_s > 0.0 {
+            drag + (start - drag) * (-dt / relaxation_s).exp()
+        } else {
+            drag
+        }
+    }
 }
 
 impl TreadElement {
@@ -58,55 +71,67 @@ impl TreadElement {
 
     /// One substep of `dt` with slip speed Vslip = V − V1 (averaged over it) and the pressure
     /// at its end.
+    ///
+    /// A return mapping (model.md §5, §7): the stuck update comes first, and the element
+    /// slides only where that trial deformation exceeds what friction can hold. A stuck tip
+    /// holds up to the static limit μ(0)·p; a sliding one up to μ(Vs)·p, with Vs from Eq. 19
+    /// relaxing toward the ground's drag along the slide. Where the trial stays within that
+    /// bound the element sticks again, so a tip never slides against the drag.
     #[inline]
     pub fn step(&mut self, slip_speed: f64, dt: f64, pressure_pa: f64, law: &TreadLaw) {
-        if self.slide_direction != 0.0 {
-            let drag = self.slide_direction * slip_speed;
-            if drag > 0.0 {
-                self.slide(drag, dt, pressure_pa, law);
-                return;
-            }
-            // Re-sticking (model.md §7): the ground no longer drags it along its
-            // deformation, so it sticks where it is and keeps that deformation.
-            self.slide_direction = 0.0;
-            self.sliding_speed_m_per_s = 0.0;
-        }
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
         let travel = slip_speed * dt;
-        let stuck = self.deformation_m + travel;
-        let limit = law.stick_limit_m_per_pa * pressure_pa;
-        if stuck.abs() <= limit {
-            self.deformation_m = stuck;
-            return;
-        }
-        let direction = stuck.signum();
-        if direction * slip_speed > 0.0 {
-            // Point C is crossed inside this substep: slide for the part past the limit.
-            let past_limit = ((stuck.abs() - limit) / travel.abs()).min(1.0);
-            self.slide_direction = direction;
-            self.sliding_speed_m_per_s = 0.0;
-            self.slide(direction * slip_speed, past_limit * dt, pressure_pa, law);
+        let trial = self.deformation_m + travel;
+        let direction = if trial > 0.0 { 1.0 } else { -1.0 };
+        if self.slide_direction == direction {
+            let drag = (direction * slip_speed).max(0.0);
+            let u = law.relaxed_sliding_speed(self.sliding_speed_m_per_s, drag, dt, pressure_pa);
+            let held = law.friction.coefficient(u) * pressure_pa / law.stiffness_n_per_m3;
+            if trial.abs() > held {
+                self.sliding_speed_m_per_s = u;
+                self.deformation_m = direction * held;
+                return;
+            }
         } else {
-            // The limit fell under a deformation that the ground is already undoing:
-            // the tip slips back to the limit and holds there.
-            self.deformation_m = direction * limit;
+            let limit = law.stick_limit_m_per_pa * pressure_pa;
+            if trial.abs() > limit {
+                // Point C inside this substep: slide for the part past the static limit (all of
+                // it when the limit fell under a deformation the ground does not add to).
+                let drag = (direction * slip_speed).max(0.0);
+                let sliding_share = if direction * travel > 0.0 {
+                    ((trial.abs() - limit) / travel.abs()).min(1.0)
+                } else {
+                    1.0
+                };
+                let u = law.relaxed_sliding_speed(0.0, drag, sliding_share * dt, pressure_pa);
+                self.slide_direction = direction;
+                self.sliding_speed_m_per_s = u;
+                // A friction that rises with speed holds more than the trial: keep the trial.
+                let held = law.friction.coefficient(u) * pressure_pa / law.stiffness_n_per_m3;
+                self.deformation_m = direction * held.min(trial.abs());
+                return;
+            }
         }
+        // Stuck, or stuck again (model.md §7): the tip keeps the trial deformation.
+        self.slide_direction = 0.0;
+        self.sliding_speed_m_per_s = 0.0;
+        self.deformation_m = trial;
     }
 
-    /// Sliding (Eq. 16, 19): β·p·dVs/dt = Kx·(Vslip − Vs), solved exactly with the
-    /// coefficients frozen over the substep, so it stays stable as p → 0.
-    #[inline]
-    fn slide(&mut self, drag: f64, dt: f64, pressure_pa: f64, law: &TreadLaw) {
+    /// Re-bounds the stress by the pressure at a new place (after a change of the contact):
+    /// a sliding tip sits at μ(Vs)·p, a stuck one within μ(0)·p or it starts to slide there.
+    fn bound(&mut self, pressure_pa: f64, law: &TreadLaw) {
         let kx = law.stiffness_n_per_m3;
-        let u0 = self.sliding_speed_m_per_s;
-        let relaxation_s = law.friction.decay_slope_s_per_m(u0) * pressure_pa / kx;
-        let u = if relaxation_s > 0.0 {
-            drag + (u0 - drag) * (-dt / relaxation_s).exp()
-        } else {
-            drag
-        };
-        self.sliding_speed_m_per_s = u;
-        self.deformation_m = self.slide_direction * law.friction.coefficient(u) * pressure_pa / kx;
+        if self.is_sliding() {
+            self.deformation_m = self.slide_direction
+                * law.friction.coefficient(self.sliding_speed_m_per_s)
+                * pressure_pa
+                / kx;
+        } else if self.deformation_m.abs() > law.stick_limit_m_per_pa * pressure_pa {
+            self.slide_direction = self.deformation_m.signum();
+            self.sliding_speed_m_per_s = 0.0;
+            self.deformation_m = self.slide_direction * law.stick_limit_m_per_pa * pressure_pa;
+        }
     }
 }
 
@@ -245,8 +270,9 @@ impl TreadState {
     /// Recomputes the node positions when the contact changed, and moves the tread onto the
     /// new contact by physical position (model.md §7): a slot keeps the deformation that the
     /// tread had at its x, slots beyond the old contact get fresh tread, and tread beyond the
-    /// new contact is unloaded.
-    pub fn refresh_nodes(&mut self, contact: &Contact, kinematics: Kinematics) {
+    /// new contact is unloaded. Then every stress is bounded by the new pressure: this is the
+    /// one place where the contact under the tread changes.
+    pub fn refresh_nodes(&mut self, contact: &Contact, kinematics: Kinematics, law: &TreadLaw) {
         if self.nodes_for == Some((*contact, kinematics)) {
             return;
         }
@@ -257,6 +283,10 @@ impl TreadState {
             if old.is_loaded() && contact.is_loaded() && old_kinematics == kinematics {
                 self.remap(&old, kinematics);
             }
+        }
+        for j in 0..self.elements.len() {
+            let x = Self::position(&self.nodes_m, j, self.phase);
+            self.elements[j].bound(contact.pressure.at(x), law);
         }
     }
 
@@ -330,14 +360,13 @@ impl TreadState {
         law: &TreadLaw,
         sweep: Sweep,
     ) -> Integrals {
-        self.refresh_nodes(contact, kinematics);
+        self.refresh_nodes(contact, kinematics, law);
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
         let per_dt = 1.0 / sweep.dt;
         let kx = law.stiffness_n_per_m3;
         let static_limit = law.friction.static_limit();
         let n = self.elements.len();
-        let mut sums = Integrals::default();
         for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
@@ -359,11 +388,7 @@ impl TreadState {
             } else {
                 0.0
             };
-            let element = &mut self.elements[j];
-            element.damping_stress_pa = damping;
-            let width = self.nodes_m[j] - self.nodes_m[j + 1];
-            sums.stress_n_per_m += element.stress_pa(kx) * width;
-            sums.pressure_n_per_m += pressure * width;
+            self.elements[j].damping_stress_pa = damping;
         }
         if sweep.phase_end >= 1.0 {
             let last = self.elements.len() - 1;
@@ -373,23 +398,38 @@ impl TreadState {
         } else {
             self.phase = sweep.phase_end;
         }
-        sums
+        self.integrals(contact, kx)
     }
 
-    /// Width in x of the slot element j is in: its quadrature weight.
-    pub fn slot_width(&self, j: usize) -> f64 {
-        self.nodes_m[j] - self.nodes_m[j + 1]
+    /// Trapezoid weights over where the elements are, with the edges as end points (x = ±a,
+    /// where p = 0 and so τ = 0): calls `each(j, x_j, w_j)`. As θ moves, the points move and
+    /// the sum changes smoothly; an element leaving at −a and one entering at +a both carry
+    /// nothing, so the sum does not jump at an exchange.
+    #[inline]
+    pub fn for_each_weight(&self, mut each: impl FnMut(usize, f64, f64)) {
+        let n = self.elements.len();
+        let trailing_edge = self.nodes_m[n];
+        let mut x_before = self.nodes_m[0];
+        let mut x_here = Self::position(&self.nodes_m, 0, self.phase);
+        for j in 0..n {
+            let x_after = if j + 1 < n {
+                Self::position(&self.nodes_m, j + 1, self.phase)
+            } else {
+                trailing_edge
+            };
+            each(j, x_here, 0.5 * (x_before - x_after));
+            x_before = x_here;
+            x_here = x_after;
+        }
     }
 
-    /// The quadratures of [`TreadState::sweep`] at the current positions, without moving.
+    /// ∫τ dx and ∫p dx with the trapezoid over the elements' current positions.
     pub fn integrals(&self, contact: &Contact, kx: f64) -> Integrals {
         let mut sums = Integrals::default();
-        for (j, e) in self.elements.iter().enumerate() {
-            let width = self.slot_width(j);
-            let x = Self::position(&self.nodes_m, j, self.phase);
-            sums.stress_n_per_m += e.stress_pa(kx) * width;
-            sums.pressure_n_per_m += contact.pressure.at(x) * width;
-        }
+        self.for_each_weight(|j, x, w| {
+            sums.stress_n_per_m += self.elements[j].stress_pa(kx) * w;
+            sums.pressure_n_per_m += contact.pressure.at(x) * w;
+        });
         sums
     }
 
@@ -405,7 +445,7 @@ impl TreadState {
         slots_per_s: f64,
         max_substep_s: f64,
     ) {
-        self.refresh_nodes(contact, kinematics);
+        self.refresh_nodes(contact, kinematics, law);
         let slot_time = 1.0 / slots_per_s;
         let mut element = TreadElement::default();
         for j in 0..self.elements.len() {
@@ -436,7 +476,7 @@ impl TreadState {
         law: &TreadLaw,
         speed_m_per_s: f64,
     ) {
-        self.refresh_nodes(contact, kinematics);
+        self.refresh_nodes(contact, kinematics, law);
         let direction = if speed_m_per_s > 0.0 {
             1.0
         } else if speed_m_per_s < 0.0 {
