@@ -97,8 +97,11 @@ class TireFMU:
         return values[0] if len(names) == 1 else values
 
     def step(self, h):
-        self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        """One fmi2DoStep; returns its status (0 ok, 1 warning; fmpy raises on errors)."""
+        # The raw call: FMU2Slave.doStep drops the status that fmpy checked.
+        status = self.fmu.fmi2DoStep(self.fmu.component, self.time, h, 1)
         self.time += h
+        return status
 
     def close(self):
         self.fmu.terminate()

@@ -448,9 +448,18 @@ fn without_low_speed_damping_the_slow_torsional_mode_decays_only_slowly() {
         }
         amplitude.push(hi - lo);
     }
-    assert!(amplitude[3] > 0.03 * free, "still there after 4 s: {amplitude:?}");
-    assert!(amplitude[7] < 0.5 * amplitude[3], "but decaying: {amplitude:?}");
-    assert!(amplitude.windows(2).skip(1).all(|w| w[1] < w[0]), "{amplitude:?}");
+    assert!(
+        amplitude[3] > 0.03 * free,
+        "still there after 4 s: {amplitude:?}"
+    );
+    assert!(
+        amplitude[7] < 0.5 * amplitude[3],
+        "but decaying: {amplitude:?}"
+    );
+    assert!(
+        amplitude.windows(2).skip(1).all(|w| w[1] < w[0]),
+        "{amplitude:?}"
+    );
 }
 
 #[test]

@@ -11,7 +11,10 @@ use super::settings::Settings;
 use super::snapshot::Snapshot;
 use super::state::MachineState;
 use super::status::{Category, Failure, FmiResult, Status};
-use crate::physics::{ContactError, ContactModel, ContactReport, Inputs, ProfilePoint, Start};
+use crate::physics::geometry::MAX_DEFLECTION_RATIO;
+use crate::physics::{
+    ContactError, ContactModel, ContactReport, Excursion, Inputs, ProfilePoint, Start,
+};
 
 /// Number of sample points of each `contact.*` array.
 pub const PROFILE_POINTS: usize = 41;
@@ -229,12 +232,31 @@ impl Slave {
     }
 
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        let model = self.build_model("fmi2ExitInitializationMode")?;
+        const F: &str = "fmi2ExitInitializationMode";
+        let model = self.build_model(F)?;
+        let excursion = Excursion::of(model.contact());
         self.core.model = Some(model);
         self.outputs = None;
         self.core.state = MachineState::StepComplete;
         self.log(Status::Ok, Category::Events, "initialized; stepping");
-        Ok(Status::Ok)
+        Ok(match excursion {
+            Some(x) => self.warn_excursion(F, &x),
+            None => Status::Ok,
+        })
+    }
+
+    /// A contact beyond the validity limits: logged once per excursion, fmi2Warning.
+    fn warn_excursion(&self, function: &str, x: &Excursion) -> Status {
+        let i = self.core.settings.inputs;
+        self.log(
+            Status::Warning,
+            Category::StatusWarning,
+            &format!(
+                "{function}: dR = {} m (Eq. 2 at Fz = {} N, pa = {} Pa) exceeds the model's validity limit dR <= {} m ({} x tire.R0); the contact geometry is held at the limit and still carries Fz until the deflection comes back within it",
+                x.demanded_deflection_m, i.load_n, i.inflation_pa, x.limit_m, MAX_DEFLECTION_RATIO
+            ),
+        );
+        Status::Warning
     }
 
     fn build_model(&self, function: &str) -> FmiResult<ContactModel> {
@@ -525,16 +547,19 @@ impl Slave {
                 None => self.rollback = Some(model.clone()),
             }
         }
-        if let Err(e) = model.advance_ramp(step_s, &start, &end) {
-            if let (true, Some(saved)) = (ramped, self.rollback.as_ref()) {
-                model.clone_from(saved);
-            }
-            self.core.state = MachineState::Error;
-            return Err(Failure::error(format!(
+        let report = match model.advance_ramp(step_s, &start, &end) {
+            Ok(report) => report,
+            Err(e) => {
+                if let (true, Some(saved)) = (ramped, self.rollback.as_ref()) {
+                    model.clone_from(saved);
+                }
+                self.core.state = MachineState::Error;
+                return Err(Failure::error(format!(
                 "{F}: step from {communication_point_s} s rejected: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the state stays at t = {} s",
                 start.load_n, start.inflation_pa, start.speed_m_per_s, start.wheel_speed_rad_per_s, start.brake_torque_nm, self.core.time_s
             )));
-        }
+            }
+        };
         self.core.time_s = end_time;
         self.outputs = None;
         if ramped {
@@ -542,7 +567,10 @@ impl Slave {
             self.core.settings.inputs = end;
             self.core.input_rates = Inputs::default();
         }
-        Ok(Status::Ok)
+        Ok(match report.entered_excursion {
+            Some(x) => self.warn_excursion(F, &x),
+            None => Status::Ok,
+        })
     }
 
     pub fn last_successful_time(&self) -> f64 {

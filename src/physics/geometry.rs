@@ -40,6 +40,11 @@ impl Default for TireParams {
 /// Below this deflection Eq. 3 is replaced by a power law (the paper's data start near 20 mm).
 pub const LIGHT_LOAD_JOIN_DEFLECTION_M: f64 = 0.015;
 
+/// The model's validity limit on the deflection, as a share of R0. Beyond about 0.3·R0 a
+/// passenger tire's sidewall is flat and its rim nears the road; the paper's data end at
+/// 0.13·R0, and Eq. 6's rigid rotation loses its slip stiffness as a/h grows toward 1.
+pub const MAX_DEFLECTION_RATIO: f64 = 0.3;
+
 impl TireParams {
     /// Radial deflection dR, the positive root of Eq. 2:
     /// dR² − (C2·Fz/(pa+po))·dR − C1·Fz = 0.
@@ -55,6 +60,11 @@ impl TireParams {
         let load = load_n.max(0.0);
         let q = self.deflection_c2_per_m * load / (2.0 * stiffening_pa);
         Ok(q + (q * q + self.deflection_c1_m2_per_n * load).sqrt())
+    }
+
+    /// The largest deflection the contact geometry follows (see [`MAX_DEFLECTION_RATIO`]).
+    pub fn max_deflection_m(&self) -> f64 {
+        MAX_DEFLECTION_RATIO * self.free_radius_m
     }
 
     /// k of Eq. 4–5.
@@ -117,8 +127,11 @@ impl TireParams {
 pub struct Contact {
     /// Fz actually carried (≥ 0) [N].
     pub load_n: f64,
-    /// dR [m].
+    /// dR in use, at most the validity limit [m].
     pub deflection_m: f64,
+    /// dR that Eq. 2 gives for this load: above `deflection_m` when the contact is held at
+    /// the validity limit [m].
+    pub demanded_deflection_m: f64,
     /// h = R0 − dR, axle to road (Eq. 9) [m].
     pub loaded_radius_m: f64,
     /// lc from Eq. 3 (or its light-load continuation) [m].
@@ -141,7 +154,9 @@ impl Contact {
         load_n: f64,
         inflation_pa: f64,
     ) -> Result<Contact, ContactError> {
-        let deflection_m = tire.deflection_m(load_n, inflation_pa)?;
+        let demanded_deflection_m = tire.deflection_m(load_n, inflation_pa)?;
+        // Beyond the validity limit the geometry saturates; the pressure still carries Fz.
+        let deflection_m = demanded_deflection_m.min(tire.max_deflection_m());
         let geometric_length_m = tire.contact_length_m(deflection_m)?;
         let loaded_radius_m = tire.free_radius_m - deflection_m;
         let load_n = load_n.max(0.0);
@@ -154,6 +169,7 @@ impl Contact {
         Ok(Contact {
             load_n,
             deflection_m,
+            demanded_deflection_m,
             loaded_radius_m,
             geometric_length_m,
             half_length_m: a,
@@ -168,6 +184,7 @@ impl Contact {
         Contact {
             load_n: 0.0,
             deflection_m: 0.0,
+            demanded_deflection_m: 0.0,
             loaded_radius_m: tire.free_radius_m,
             geometric_length_m: 0.0,
             half_length_m: 0.0,
@@ -179,6 +196,11 @@ impl Contact {
 
     pub fn is_loaded(&self) -> bool {
         self.half_length_m > 0.0
+    }
+
+    /// Held at the validity limit: the load asks for more deflection than the model follows.
+    pub fn is_saturated(&self) -> bool {
+        self.demanded_deflection_m > self.deflection_m
     }
 }
 
@@ -225,9 +247,26 @@ mod tests {
             Err(ContactError::NonFinite { quantity: "Fz", .. })
         ));
         assert!(matches!(
-            Contact::new(&tire, PressureShape::Parabolic, 1e6, 2e5),
+            tire.contact_length_m(tire.free_radius_m),
             Err(ContactError::DeflectionExceedsRadius { .. })
         ));
+    }
+
+    #[test]
+    fn loads_past_the_validity_limit_saturate_the_geometry_and_keep_the_load() {
+        let tire = TireParams::default();
+        let limit = Contact::new(&tire, PressureShape::Parabolic, 1e3, 2e5).unwrap();
+        assert!(!limit.is_saturated());
+        for load in [2e4, 5e4, 1e6] {
+            let c = Contact::new(&tire, PressureShape::Parabolic, load, 2e5).unwrap();
+            assert!(c.is_saturated());
+            assert_eq!(c.deflection_m, MAX_DEFLECTION_RATIO * tire.free_radius_m);
+            assert!(c.demanded_deflection_m > c.deflection_m);
+            assert_eq!(c.load_n, load);
+            // wc·∫p dx = Fz still: (4/3)·a·pmax·wc for the parabola.
+            let carried = 4.0 / 3.0 * c.half_length_m * c.pressure.peak_pa() * c.width_m;
+            assert!((carried / load - 1.0).abs() < 1e-12);
+        }
     }
 
     #[test]

@@ -21,7 +21,8 @@ pub use friction::{FrictionLaw, FrictionParams};
 pub use geometry::{Contact, TireParams};
 pub use kinematics::Kinematics;
 pub use model::{
-    ContactModel, ContactReport, Inputs, LowSpeedDamping, ModelParams, ProfilePoint, Start,
+    ContactModel, ContactReport, Excursion, Inputs, LowSpeedDamping, ModelParams, ProfilePoint,
+    Start, StepReport,
 };
 pub use pressure::PressureShape;
 pub use steady::{SteadySolution, SteadyTotals};

@@ -142,8 +142,18 @@ impl ModelParams {
         positive("wheel.J", self.wheel.inertia_kg_m2)?;
         non_negative("tread.lowSpeedDamping", self.damping.time_s)?;
         positive("tread.dampingFadeSpeed", self.damping.fade_speed_m_per_s)?;
-        // Eq. 3 must hold at the join of the light-load law, or no load has a contact.
+        // Eq. 3 must hold at the join of the light-load law, or no load has a contact, and
+        // up to the validity limit, where the contact must stay within ±45° of the axle.
         t.contact_length_m(LIGHT_LOAD_JOIN_DEFLECTION_M)?;
+        let top = t.max_deflection_m();
+        let half_angle_ratio = 0.5 * t.contact_length_m(top)? / (t.free_radius_m - top);
+        if half_angle_ratio >= 1.0 {
+            return Err(ContactError::OutOfRange {
+                quantity: "tire.A and tire.B (a/h at the deflection limit)",
+                value: half_angle_ratio,
+                valid: "[0, 1)",
+            });
+        }
         Ok(())
     }
 
@@ -208,6 +218,49 @@ impl Inputs {
             wheel_speed_rad_per_s: l(self.wheel_speed_rad_per_s, other.wheel_speed_rad_per_s),
             brake_torque_nm: l(self.brake_torque_nm, other.brake_torque_nm),
         }
+    }
+}
+
+/// A contact beyond the model's validity limits, held at the limit (see [`Contact`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Excursion {
+    /// The deflection Eq. 2 asks for: the largest in the step [m].
+    pub demanded_deflection_m: f64,
+    /// The deflection the geometry is held at [m].
+    pub limit_m: f64,
+}
+
+impl Excursion {
+    pub fn of(contact: &Contact) -> Option<Excursion> {
+        contact.is_saturated().then_some(Excursion {
+            demanded_deflection_m: contact.demanded_deflection_m,
+            limit_m: contact.deflection_m,
+        })
+    }
+}
+
+/// What a step met on its way.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    /// Set when the contact went beyond the validity limits in this step (once per excursion:
+    /// a step that starts beyond them already reports nothing new).
+    pub entered_excursion: Option<Excursion>,
+}
+
+impl StepReport {
+    /// Notes the contact of one substep, given whether the one before was saturated.
+    fn note(&mut self, contact: &Contact, was_saturated: &mut bool) {
+        if let Some(now) = Excursion::of(contact) {
+            match &mut self.entered_excursion {
+                Some(seen) => {
+                    seen.demanded_deflection_m =
+                        seen.demanded_deflection_m.max(now.demanded_deflection_m)
+                }
+                None if !*was_saturated => self.entered_excursion = Some(now),
+                None => {}
+            }
+        }
+        *was_saturated = contact.is_saturated();
     }
 }
 
@@ -439,7 +492,7 @@ impl ContactModel {
     }
 
     /// Advances by `dt` with the inputs held.
-    pub fn advance(&mut self, dt: f64, inputs: &Inputs) -> Result<(), ContactError> {
+    pub fn advance(&mut self, dt: f64, inputs: &Inputs) -> Result<StepReport, ContactError> {
         self.advance_ramp(dt, inputs, inputs)
     }
 
@@ -452,7 +505,7 @@ impl ContactModel {
         dt: f64,
         start: &Inputs,
         end: &Inputs,
-    ) -> Result<(), ContactError> {
+    ) -> Result<StepReport, ContactError> {
         finite("dt", dt)?;
         if dt <= 0.0 {
             return Err(ContactError::OutOfRange {
@@ -471,6 +524,8 @@ impl ContactModel {
             contact_start
         };
         let law = p.tread_law();
+        let mut report = StepReport::default();
+        let mut was_saturated = self.contact.is_saturated();
         let mut elapsed = 0.0;
         while elapsed < dt {
             let (inputs, contact) = if end == start {
@@ -487,6 +542,7 @@ impl ContactModel {
                 WheelMode::Integrated => self.wheel_speed_rad_per_s,
             };
             self.orient(omega);
+            report.note(&contact, &mut was_saturated);
             let remaining = dt - elapsed;
             let max_substep = self.max_substep(&contact, end != start);
             let slots_per_s = if contact.is_loaded() {
@@ -554,13 +610,14 @@ impl ContactModel {
         }
         // Leave the contact (and its nodes) as the end inputs define it, so that the state is
         // a function of what `state()` saves.
+        report.note(&contact_end, &mut was_saturated);
         self.contact = contact_end;
         self.tread.refresh_nodes(&contact_end, p.kinematics, &law);
         self.inputs = *end;
         if p.wheel.mode == WheelMode::Prescribed {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
         }
-        Ok(())
+        Ok(report)
     }
 
     /// Picks the travel frame for this spin; a reversal mirrors the tread state.

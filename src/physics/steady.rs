@@ -137,8 +137,8 @@ pub fn solve_into(
             }
         } else {
             let tau_c = out.breakaway_stress_pa[k];
-            force_integral +=
-                0.5 * (x[k - 1] - x_c) * (tau[k - 1] + tau_c) + 0.5 * (x_c - x[k]) * (tau_c + tau[k]);
+            force_integral += 0.5 * (x[k - 1] - x_c) * (tau[k - 1] + tau_c)
+                + 0.5 * (x_c - x[k]) * (tau_c + tau[k]);
             stuck_length += x[k - 1] - x_c;
         }
         power_integral += 0.5 * width * ((tau[k - 1] * vs[k - 1]).abs() + (tau[k] * vs[k]).abs());

@@ -4,7 +4,7 @@
 //! Everything here is written in the travel frame, where the wheel spins at ω ≥ 0 and the
 //! leading edge is ξ = +1; [`super::model`] mirrors the physical quantities into it.
 
-use super::friction::FrictionParams;
+use super::friction::{FrictionLaw, FrictionParams};
 use super::geometry::Contact;
 use super::kinematics::Kinematics;
 
@@ -41,15 +41,23 @@ impl<'a> TreadLaw<'a> {
     }
 
     /// Eq. 19: β·p·dVs/dt = Kx·(drag − Vs), solved exactly with the coefficients frozen over
-    /// `dt` (β = −dμ/dVs of the law at the start), so it stays stable as p → 0.
+    /// `dt`, so it stays stable as p → 0. β = −dμ/dVs of the law varies with Vs (the
+    /// exponential law's by a factor e over vS): it is taken at the mean of the start and a
+    /// first prediction of the end, which makes the update second-order in dt.
     #[inline]
     fn relaxed_sliding_speed(&self, start: f64, drag: f64, dt: f64, pressure_pa: f64) -> f64 {
-        let relaxation_s =
-            self.friction.decay_slope_s_per_m(start) * pressure_pa / self.stiffness_n_per_m3;
-        if relaxation_s > 0.0 {
-            drag + (start - drag) * (-dt / relaxation_s).exp()
-        } else {
-            drag
+        let relax = |at: f64| {
+            let relaxation_s =
+                self.friction.decay_slope_s_per_m(at) * pressure_pa / self.stiffness_n_per_m3;
+            if relaxation_s > 0.0 {
+                drag + (start - drag) * (-dt / relaxation_s).exp()
+            } else {
+                drag
+            }
+        };
+        match self.friction.law {
+            FrictionLaw::Linear => relax(start),
+            FrictionLaw::Exponential => relax(0.5 * (start + relax(start))),
         }
     }
 }
@@ -134,6 +142,10 @@ impl TreadElement {
         }
     }
 }
+
+/// A substep shorter than this moves the tread by rounding noise only: the damping takes no
+/// rate from it [s].
+const MIN_RATE_SUBSTEP_S: f64 = 1e-9;
 
 /// N elements spread evenly in ξ over the contact, in travel order (0 next to the leading
 /// edge). Element j sits at ξ = 1 − (j + θ)·2/N; when θ reaches 1 the last one leaves at the
@@ -372,21 +384,29 @@ impl TreadState {
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
             let slip_speed = sweep.speed_m_per_s - (x_start - x_end) * per_dt;
             let pressure = contact.pressure.at(x_end);
-            let old = self.elements[j].deformation_m;
+            let before = self.elements[j];
             self.elements[j].step(slip_speed, sweep.dt, pressure, law);
-            let damping = if sweep.damping_s > 0.0 && !self.elements[j].is_sliding() {
+            // The field's rate is taken only where the tread sticks on both sides: across a
+            // stick/slip boundary the difference is no rate, and it would reverse the stress.
+            let behind = self.elements.get(j + 1).copied().unwrap_or(before);
+            let sticking = !before.is_sliding() && !behind.is_sliding();
+            let damping = if !sticking || sweep.damping_s <= 0.0 || self.elements[j].is_sliding() {
+                0.0
+            } else if sweep.dt < MIN_RATE_SUBSTEP_S {
+                // Positions differ by rounding only: no rate to take, the stress stays.
+                before.damping_stress_pa
+            } else {
                 // The deformation field where element j ends, before this substep: between
                 // the old j and the old j + 1 (not stepped yet; the material moves toward
                 // the trailing edge).
-                let behind = self.elements.get(j + 1).map_or(old, |e| e.deformation_m);
+                let old = before.deformation_m;
+                let behind = behind.deformation_m;
                 let field_before = old + moved * (behind - old);
                 let rate = (self.elements[j].deformation_m - field_before) * per_dt;
                 let elastic = kx * self.elements[j].deformation_m;
                 let limit = static_limit * pressure;
                 // Within the friction limit: the damper cannot make the tip slide.
                 (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
-            } else {
-                0.0
             };
             self.elements[j].damping_stress_pa = damping;
         }

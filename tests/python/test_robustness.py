@@ -115,27 +115,6 @@ def test_a_wheel_off_the_ground_spins_down_under_the_brake_and_lands(fmu_path):
         assert math.isfinite(tire.get("omegaWheel"))
 
 
-def test_a_load_without_a_geometry_fails_the_step_and_the_state_can_be_restored(fmu_path):
-    with TireFMU(fmu_path, name="crash") as tire, TireFMU(fmu_path, name="control") as control:
-        for t in (tire, control):
-            for _ in range(10):
-                t.step(1e-3)
-        saved = tire.fmu.getFMUstate()
-        tire.set_inputs(Fz=9e4)  # within the declared range; the deflection reaches R0
-        with pytest.raises(FMICallException):
-            tire.step(1e-3)
-        message = " ".join(m for _, _, m in tire.messages)
-        assert "Fz = 90000 N" in message and "deflection" in message, message
-        tire.fmu.setFMUstate(saved)
-        tire.set_inputs(Fz=3000.0)
-        control.set_inputs(Fz=3000.0)
-        for _ in range(20):
-            tire.step(1e-3)
-            control.step(1e-3)
-        assert tire.get("Fx", "mu", "xC") == control.get("Fx", "mu", "xC")
-        tire.fmu.freeFMUstate(saved)
-
-
 EXTREMES = list(itertools.product([-100.0, -20.0, 0.0, 0.5, 100.0], [-1000.0, -50.0, 0.0, 80.0, 1000.0], [1.0, 3000.0, 9000.0], [0.5e5, 4e5]))
 
 
@@ -155,7 +134,17 @@ def test_extreme_but_valid_operation_stays_finite_and_bounded(fmu_path, mode):
                                              "pMax", "xC", "adhesionFraction", "vSlideMax", "frictionPower", "contact.tau[5]")])
             assert all(np.isfinite(values)), (speed, spin, load, pressure, h, values)
             assert abs(values[0]) <= mu_max * load * (1 + 1e-9), (speed, spin, load, values[0])
-    assert not [m for s, _, m in tire.messages if s != 0], "no warning or error status on valid inputs"
+    # Valid inputs give no warning or error, but for the loads whose Eq. 2 deflection passes
+    # the validity limit 0.3*R0 (9 kN at 0.5 bar): each warns that the contact is held there.
+    def deflection(load, pressure):
+        c1, c2, r0 = (tire.get(n) for n in ("tire.C1", "tire.C2", "tire.R0"))
+        q = c2 * load / (2 * pressure)
+        return q + math.sqrt(q * q + c1 * load), 0.3 * r0
+    beyond = sum(1 for _, _, load, pressure in EXTREMES if deflection(load, pressure)[0] > deflection(load, pressure)[1])
+    assert beyond > 0
+    unexpected = [m for s, _, m in tire.messages if s != 0 and "validity limit" not in m]
+    assert not unexpected, unexpected
+    assert len([m for s, _, m in tire.messages if s == 1]) == beyond
     tire.step(1.0)  # the longest step
     assert math.isfinite(tire.get("Fx"))
     tire.close()
