@@ -57,9 +57,13 @@ impl TireParams {
                 inflation_plus_carcass_pa: stiffening_pa,
             });
         }
-        let load = load_n.max(0.0);
-        let q = self.deflection_c2_per_m * load / (2.0 * stiffening_pa);
-        Ok(q + (q * q + self.deflection_c1_m2_per_n * load).sqrt())
+        let (deflection_m, _) = deflection_with_gradient(
+            self.deflection_c1_m2_per_n,
+            self.deflection_c2_per_m,
+            load_n.max(0.0),
+            stiffening_pa,
+        );
+        Ok(deflection_m)
     }
 
     /// The largest deflection the contact geometry follows (see [`MAX_DEFLECTION_RATIO`]).
@@ -202,6 +206,27 @@ impl Contact {
     pub fn is_saturated(&self) -> bool {
         self.demanded_deflection_m > self.deflection_m
     }
+}
+
+/// Eq. 2, the positive root of dR² − (C2·Fz/(pa+po))·dR − C1·Fz = 0, with its gradient
+/// (∂dR/∂C1, ∂dR/∂C2) for the calibration's Gauss–Newton. `stiffening_pa` is pa + po > 0.
+pub fn deflection_with_gradient(
+    c1_m2_per_n: f64,
+    c2_per_m: f64,
+    load_n: f64,
+    stiffening_pa: f64,
+) -> (f64, [f64; 2]) {
+    let q = c2_per_m * load_n / (2.0 * stiffening_pa);
+    let root = (q * q + c1_m2_per_n * load_n).sqrt();
+    let gradient = if root > 0.0 {
+        [
+            load_n / (2.0 * root),
+            load_n / (2.0 * stiffening_pa) * (1.0 + q / root),
+        ]
+    } else {
+        [0.0, 0.0]
+    };
+    (q + root, gradient)
 }
 
 /// re = a / atan(a/h): the radius at which a sticking tread carries no net force (model.md §4).

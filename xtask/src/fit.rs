@@ -15,6 +15,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use brake_contact::physics::geometry::deflection_with_gradient;
 use nalgebra::{DMatrix, DVector};
 
 use crate::Result;
@@ -155,15 +156,10 @@ pub fn parse_csv(text: &str) -> Result<Vec<Row>> {
     Ok(rows)
 }
 
-/// Eq. 2 and its derivatives with respect to C1 and C2.
+/// Eq. 2 (the physics core's) and its derivatives with respect to C1 and C2.
 fn deflection(c1: f64, c2: f64, load: f64, stiffening: f64) -> (f64, f64, f64) {
-    let q = c2 * load / (2.0 * stiffening);
-    let root = (q * q + c1 * load).sqrt();
-    (
-        q + root,
-        load / (2.0 * root),
-        load / (2.0 * stiffening) * (1.0 + q / root),
-    )
+    let (d, [d1, d2]) = deflection_with_gradient(c1, c2, load, stiffening);
+    (d, d1, d2)
 }
 
 /// Least squares of y ≈ X·β: the estimate and its standard errors (σ²·(XᵀX)⁻¹).
