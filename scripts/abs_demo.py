@@ -57,6 +57,34 @@ def tire_characteristics(fmu, out, quick):
     tire.close()
 
 
+def low_friction_near_free_rolling(fmu, out, quick):
+    """μ–slip near zero slip on slippery roads, both kinematics: smooth through zero, driving
+    (slip < 0) and braking (slip > 0) alike."""
+    slips = np.linspace(-0.01, 0.01, 21 if quick else 41)
+    tire = TireFMU(fmu, name="low-friction")
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    rows = []
+    for ax, kinematics in zip(axes, ["rigidRotation", "constantSpeed"]):
+        k = enumeration_value(fmu, "Kinematics", kinematics)
+        for scale, color in [(0.1, "C0"), (0.2, "C1"), (0.3, "C2")]:
+            mu = steady_friction(tire, {"contact.kinematics": k, "friction.scale": scale}, 25.0, slips,
+                                 signed=True, settle_s=0.01)
+            ax.plot(slips, mu, "-o", ms=2.5, color=color, label=f"scale {scale}")
+            rows += [(kinematics, scale, s, m) for s, m in zip(slips, mu)]
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.axvline(0.0, color="k", lw=0.5)
+        ax.set_title(f"Near free rolling, {kinematics}, V = 25 m/s, Fz = 3 kN")
+        ax.set_xlabel("brake slip (V − ω·re)/max(V, ω·re)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("Fx/Fz (negative: braking)")
+    fig.tight_layout()
+    fig.savefig(out / "low_friction_near_free_rolling.png", dpi=110)
+    plt.close(fig)
+    write_csv(out / "low_friction_near_free_rolling.csv", ["kinematics", "scale", "slip", "Fx/Fz"], rows)
+    tire.close()
+
+
 def fig7(fmu, out):
     """The paper's Fig. 7: distributions along the contact at the Table 6 inputs."""
     kinds = [("rigid rotation (paper)", "rigidRotation"), ("constant speed (classic brush)", "constantSpeed")]
@@ -186,6 +214,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
     tire_characteristics(args.fmu, out, args.quick)
+    low_friction_near_free_rolling(args.fmu, out, args.quick)
     fig7(args.fmu, out)
     stops = abs_stops(args.fmu, out)
     exchange = wheel_exchange(args.fmu, out, args.quick)

@@ -35,18 +35,20 @@ def free_rolling_radius(tire: TireFMU, values):
     return tire.get("re")
 
 
-def steady_friction(tire: TireFMU, values, speed, slips, load=NOMINAL_LOAD_N, settle_s=0.02, dt=1e-3):
-    """|Fx|/Fz at each practical slip (V − ω·re)/V, from the FMU run to steady state."""
+def steady_friction(tire: TireFMU, values, speed, slips, load=NOMINAL_LOAD_N, settle_s=0.02, dt=1e-3, signed=False):
+    """|Fx|/Fz (Fx/Fz when `signed`) at each brake slip (V − ω·re)/max(V, ω·re), from the FMU
+    run to steady state; slip < 0 drives."""
     base = {**values, "Fz": load, "V": speed, "Tb": 0.0, "init.steady": True}
     re = free_rolling_radius(tire, base)
     mu = []
     for s in slips:
-        tire.restart({**base, "omega": (1.0 - s) * speed / re})
+        rolling = (1.0 - s) * speed if s >= 0 else speed / (1.0 + s)
+        tire.restart({**base, "omega": rolling / re})
         samples = []
         for k in range(int(round(settle_s / dt))):
             tire.step(dt)
             if k >= int(round(0.75 * settle_s / dt)):
-                samples.append(tire.get("mu"))
+                samples.append(tire.get("Fx") / load if signed else tire.get("mu"))
         mu.append(float(np.mean(samples)))
     return np.array(mu)
 

@@ -96,6 +96,7 @@ fn the_grid_keeps_the_friction_bound_and_n40_matches_n400() {
                                 let corner = scale > 1.0 && s.abs() >= 0.3;
                                 let allowed = if corner { 0.03 } else { 0.01 };
                                 assert!(resolution <= allowed, "{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s}: {mean} vs {reference}");
+                                points += 1;
                                 if corner {
                                     worst_corner = worst_corner.max(resolution);
                                     continue;
@@ -104,7 +105,6 @@ fn the_grid_keeps_the_friction_bound_and_n40_matches_n400() {
                                     worst_resolution = resolution;
                                     worst_at = format!("{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s}: {mean} vs {reference}");
                                 }
-                                points += 1;
                             }
                         }
                     }
