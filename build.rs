@@ -187,6 +187,66 @@ pub struct ScalarVariable {
     pub enumeration: Option<TypeAttributes>,
 }
 
+/// One value of a selector: an Integer parameter whose description ends in
+/// `values: 1 = name (what it means); 2 = other (…)`, consecutive from its min to its max.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelectorItem {
+    pub value: i32,
+    pub name: String,
+}
+
+/// The items a selector's description lists, checked against its min and max; `Ok(None)` for
+/// a variable that is no selector.
+pub fn selector_items(v: &ScalarVariable) -> Result<Option<Vec<SelectorItem>>, String> {
+    let Some((_, list)) = v.description.split_once("; values: ") else {
+        return Ok(None);
+    };
+    let Some(attrs) = v.integer.as_ref() else {
+        return Err(format!("{:?} lists values but is not an Integer", v.name));
+    };
+    let mut items = Vec::new();
+    for entry in list.split("; ") {
+        let (value, rest) = entry
+            .split_once(" = ")
+            .ok_or_else(|| format!("{:?}: value entry {entry:?} is not `N = name (…)`", v.name))?;
+        let value: i32 = value
+            .trim()
+            .parse()
+            .map_err(|_| format!("{:?}: {value:?} is not an integer value", v.name))?;
+        let name = rest.split(" (").next().unwrap_or_default().to_string();
+        let identifier = name.chars().next().is_some_and(|c| c.is_ascii_lowercase())
+            && name.chars().all(|c| c.is_ascii_alphanumeric());
+        if !identifier {
+            return Err(format!(
+                "{:?}: value name {name:?} must be a lowerCamelCase identifier",
+                v.name
+            ));
+        }
+        if items
+            .iter()
+            .any(|i: &SelectorItem| i.name == name || i.value == value)
+        {
+            return Err(format!("{:?}: value {value} = {name} listed twice", v.name));
+        }
+        items.push(SelectorItem { value, name });
+    }
+    let bound = |b: &Option<String>| b.as_deref().and_then(|x| x.parse::<i32>().ok());
+    let (Some(lo), Some(hi)) = (bound(&attrs.min), bound(&attrs.max)) else {
+        return Err(format!(
+            "selector {:?} needs an integer min and max",
+            v.name
+        ));
+    };
+    let values: Vec<i32> = items.iter().map(|i| i.value).collect();
+    if values != (lo..=hi).collect::<Vec<i32>>() {
+        return Err(format!(
+            "selector {:?}: listed values {values:?} must run from min {lo} to max {hi} in order",
+            v.name
+        ));
+    }
+    Ok(Some(items))
+}
+
 fn local() -> String {
     "local".into()
 }
@@ -521,6 +581,12 @@ pub fn check_description(xml: &str) -> Result<ModelDescription, Vec<String>> {
         if v.causality == "independent" {
             errors.push(format!("variable {:?}: do not declare an independent time variable (libcosim logs an error)", v.name));
         }
+        if base == BaseType::Enumeration {
+            errors.push(format!("variable {:?}: use an Integer selector (`; values: 1 = name (…); …` in its description): libcosim and ecos ignore FMI 2.0 Enumerations", v.name));
+        }
+        if let Err(e) = selector_items(v) {
+            errors.push(e);
+        }
     }
     check_structure(&md, &mut errors);
     if errors.is_empty() {
@@ -638,31 +704,65 @@ pub fn generate(md: &ModelDescription, guid: &str) -> String {
         "pub const LOG_CATEGORIES: &[&str] = &[{}];",
         categories.join(", ")
     );
+    // Selectors: a Rust enum per Integer selector, named after the variable, with the values
+    // its description lists and a TryFrom<i32> that refuses every other value.
     let _ = writeln!(
         s,
-        "pub const DEFAULT_STEP_SIZE_S: f64 = {:?};",
-        md.default_experiment
-            .as_ref()
-            .and_then(|d| d.step_size)
-            .unwrap_or(1e-3)
+        "\n/// The Integer selectors of the description, as enums.\npub mod selectors {{"
     );
-    // Enumeration items, as `<TYPE>_<ITEM>` constants: `KINEMATICS_CONSTANT_SPEED`.
-    let _ = writeln!(
-        s,
-        "\n/// Enumeration item values of the TypeDefinitions.\npub mod items {{"
-    );
-    for t in &md.type_definitions.simple_types {
-        if let Some(e) = &t.enumeration {
-            for item in &e.items {
-                let _ = writeln!(
-                    s,
-                    "    pub const {}_{}: i32 = {};",
-                    screaming(&t.name),
-                    screaming(&item.name),
-                    item.value
-                );
-            }
+    for v in &md.model_variables.variables {
+        let Some(items) = selector_items(v).expect("checked") else {
+            continue;
+        };
+        let (enum_name, _) = rust_name(&v.name);
+        let listed: Vec<String> = items
+            .iter()
+            .map(|i| format!("{} = {}", i.value, i.name))
+            .collect();
+        let _ = writeln!(
+            s,
+            "    /// `{}`: {}.\n    #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]\n    pub enum {enum_name} {{",
+            v.name,
+            listed.join(", ")
+        );
+        for i in &items {
+            let _ = writeln!(s, "        {} = {},", capitalise(&i.name), i.value);
         }
+        let _ = writeln!(s, "    }}\n\n    impl {enum_name} {{");
+        let _ = writeln!(
+            s,
+            "        pub const VARIABLE: &'static str = {:?};",
+            v.name
+        );
+        let _ = writeln!(
+            s,
+            "        pub const VALUES: &'static str = {:?};",
+            listed.join(", ")
+        );
+        let _ = writeln!(
+            s,
+            "        pub fn name(self) -> &'static str {{\n            match self {{"
+        );
+        for i in &items {
+            let _ = writeln!(
+                s,
+                "                Self::{} => {:?},",
+                capitalise(&i.name),
+                i.name
+            );
+        }
+        let _ = writeln!(s, "            }}\n        }}\n    }}\n");
+        let _ = writeln!(s, "    impl TryFrom<i32> for {enum_name} {{\n        type Error = super::UnknownSelectorValue;\n        fn try_from(value: i32) -> Result<Self, Self::Error> {{\n            match value {{");
+        for i in &items {
+            let _ = writeln!(
+                s,
+                "                {} => Ok(Self::{}),",
+                i.value,
+                capitalise(&i.name)
+            );
+        }
+        let _ = writeln!(s, "                _ => Err(super::UnknownSelectorValue {{ variable: Self::VARIABLE, value, valid: Self::VALUES }}),\n            }}\n        }}\n    }}\n");
+        let _ = writeln!(s, "    impl From<{enum_name}> for i32 {{\n        fn from(v: {enum_name}) -> i32 {{\n            v as i32\n        }}\n    }}\n");
     }
     let _ = writeln!(s, "}}");
     let mut by_type: BTreeMap<&str, Vec<&ScalarVariable>> = BTreeMap::new();
@@ -751,18 +851,6 @@ pub fn generate(md: &ModelDescription, guid: &str) -> String {
         let _ = writeln!(s, "        _ => None,\n    }}\n}}");
     }
     s
-}
-
-/// `constantSpeed` → `CONSTANT_SPEED`, `PressureShape` → `PRESSURE_SHAPE`.
-fn screaming(name: &str) -> String {
-    let mut out = String::new();
-    for (i, c) in name.chars().enumerate() {
-        if c.is_uppercase() && i > 0 {
-            out.push('_');
-        }
-        out.extend(c.to_uppercase());
-    }
-    out
 }
 
 fn capitalise(s: &str) -> String {

@@ -74,32 +74,6 @@
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Kinematics">
-      <Enumeration>
-        <Item name="rigidRotation" value="1" description="Rigid rotation: V1 = omega*(h^2 + x^2)/h (Eq. 6)"/>
-        <Item name="constantSpeed" value="2" description="Classic brush: V1 = omega*re"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="PressureShape">
-      <Enumeration>
-        <Item name="parabolic" value="1" description="p = pmax*(1 - x^2/a^2) (Eq. 17-18)"/>
-        <Item name="limited" value="2" description="Parabola clipped at pressure.pLim, lengthened to carry Fz"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="FrictionLaw">
-      <Enumeration>
-        <Item name="linear" value="1" description="mu = mu0 - beta*Vs, floored at muMin (Eq. 15)"/>
-        <Item name="exponential" value="2" description="mu = muK + (mu0 - muK)*exp(-Vs/vS)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="WheelMode">
-      <Enumeration>
-        <Item name="prescribed" value="1" description="omega is an input"/>
-        <Item name="integrated" value="2" description="The unit integrates the wheel spin; omega is its initial value"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, termination, resets"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
@@ -158,7 +132,7 @@
       <Real unit="1" min="0" max="5" start="0.7"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="friction.scale" valueReference="13" causality="parameter" variability="tunable" initial="exact" description="Road condition: multiplies the friction law">
+    <ScalarVariable name="friction.scale" valueReference="13" causality="input" variability="continuous" description="Road friction: multiplies the friction law (1 dry, about 0.6 wet, 0.2 snow, 0.1 ice); a road model may feed it every step">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- 14 -->
@@ -178,20 +152,20 @@
       <Integer min="4" max="2000" start="40"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="contact.kinematics" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Speed of the tread base in the contact">
-      <Enumeration declaredType="Kinematics" start="1"/>
+    <ScalarVariable name="contact.kinematics" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Speed of the tread base in the contact; values: 1 = rigidRotation (V1 = omega*(h^2 + x^2)/h, Eq. 6); 2 = constantSpeed (classic brush: V1 = omega*re everywhere)">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="pressure.shape" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Contact pressure distribution">
-      <Enumeration declaredType="PressureShape" start="1"/>
+    <ScalarVariable name="pressure.shape" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Contact pressure distribution; values: 1 = parabolic (p = pmax*(1 - x^2/a^2), Eq. 17-18); 2 = limited (the parabola clipped at pressure.pLim, lengthened to carry Fz)">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="friction.law" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Friction against sliding speed">
-      <Enumeration declaredType="FrictionLaw" start="1"/>
+    <ScalarVariable name="friction.law" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Friction against sliding speed; values: 1 = linear (mu = mu0 - beta*Vs, floored at muMin, Eq. 15); 2 = exponential (mu = muK + (mu0 - muK)*exp(-Vs/vS))">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="wheel.mode" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Where the wheel spin comes from">
-      <Enumeration declaredType="WheelMode" start="1"/>
+    <ScalarVariable name="wheel.mode" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Where the wheel spin comes from; values: 1 = prescribed (omega is an input, Tb and Td only feed omegaDot); 2 = integrated (the unit integrates the wheel spin from Fx, Tb and Td, starting at free rolling unless omega is set during initialization)">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="init.steady" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Start in the steady state of the initial inputs (else undeformed)">
@@ -1268,6 +1242,10 @@
     <!-- 290 -->
     <ScalarVariable name="tread.dampingFadeSpeed" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="The low-speed damping fades out (cosine) up to this wheel-centre speed">
       <Real unit="m/s" displayUnit="km/h" min="0.01" max="100" start="3"/>
+    </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="Td" valueReference="25" causality="input" variability="continuous" description="Drive torque on the wheel, signed (&gt; 0 drives forward): traction control, engine braking, a driven axle">
+      <Real unit="N.m" min="-1e6" max="1e6" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -21,7 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from braking import START_SPEED_M_S, peak_slip, roads, simulate_stop, steady_friction  # noqa: E402
-from tire_fmu import TireFMU, enumeration_value  # noqa: E402
+from tire_fmu import TireFMU, selector  # noqa: E402
 
 
 def write_csv(path, header, rows):
@@ -33,8 +33,8 @@ def write_csv(path, header, rows):
 
 def tire_characteristics(fmu, out, quick):
     """|Fx|/Fz over practical slip, each point from the FMU run to steady state."""
-    linear = enumeration_value(fmu, "FrictionLaw", "linear")
-    exponential = enumeration_value(fmu, "FrictionLaw", "exponential")
+    linear = selector(fmu, "friction.law", "linear")
+    exponential = selector(fmu, "friction.law", "exponential")
     slips = np.linspace(0.0, 1.0, 21 if quick else 51)
     tire = TireFMU(fmu, name="characteristics")
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
@@ -65,7 +65,7 @@ def low_friction_near_free_rolling(fmu, out, quick):
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
     rows = []
     for ax, kinematics in zip(axes, ["rigidRotation", "constantSpeed"]):
-        k = enumeration_value(fmu, "Kinematics", kinematics)
+        k = selector(fmu, "contact.kinematics", kinematics)
         for scale, color in [(0.1, "C0"), (0.2, "C1"), (0.3, "C2")]:
             mu = steady_friction(tire, {"contact.kinematics": k, "friction.scale": scale}, 25.0, slips,
                                  signed=True, settle_s=0.01)
@@ -91,7 +91,7 @@ def fig7(fmu, out):
     fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex="col")
     rows = []
     for col, (title, item) in enumerate(kinds):
-        with TireFMU(fmu, {"contact.kinematics": enumeration_value(fmu, "Kinematics", item)}, name=item) as tire:
+        with TireFMU(fmu, {"contact.kinematics": selector(fmu, "contact.kinematics", item)}, name=item) as tire:
             names = ["x", "p", "vSlip", "vSlide", "mu", "tau"]
             data = {n: np.array([tire.get(f"contact.{n}[{i}]") for i in range(1, 42)]) for n in names}
             x_c, fx = tire.get("xC", "Fx")

@@ -11,7 +11,7 @@ import numpy as np
 
 from abs_controller import AbsController
 from quarter_car import BrakeHydraulics, QuarterCar
-from tire_fmu import TireFMU, enumeration_value
+from tire_fmu import TireFMU, selector
 
 START_SPEED_M_S = 100.0 / 3.6
 NOMINAL_LOAD_N = 3000.0
@@ -19,8 +19,8 @@ NOMINAL_LOAD_N = 3000.0
 
 def roads(fmu_path):
     """Road conditions as FMU parameter sets."""
-    linear = enumeration_value(fmu_path, "FrictionLaw", "linear")
-    exponential = enumeration_value(fmu_path, "FrictionLaw", "exponential")
+    linear = selector(fmu_path, "friction.law", "linear")
+    exponential = selector(fmu_path, "friction.law", "exponential")
     dry = {"friction.law": exponential, "friction.mu0": 1.0, "friction.muK": 0.75, "friction.vS": 8.0}
     return {
         "paper": {"friction.law": linear, "friction.mu0": 1.0, "friction.beta": 0.005, "friction.scale": 1.0},
@@ -149,8 +149,8 @@ def simulate_stop(fmu_path, road_values, mode="abs", step_s=1e-3, wheel="integra
     car = QuarterCar(speed_m_s=start_speed)
     brake = BrakeHydraulics()
     controller = controller or AbsController()
-    prescribed = enumeration_value(fmu_path, "WheelMode", "prescribed")
-    integrated = enumeration_value(fmu_path, "WheelMode", "integrated")
+    prescribed = selector(fmu_path, "wheel.mode", "prescribed")
+    integrated = selector(fmu_path, "wheel.mode", "integrated")
     wheel_mode = integrated if (wheel == "integrated" and mode != "ideal") else prescribed
     probe = TireFMU(fmu_path, {**road_values, "Fz": car.vertical_load_n, "V": start_speed, "omega": 0.0}, name="probe")
     re0 = probe.get("re")

@@ -81,7 +81,7 @@ class TireFMU:
         v = self.variables[name]
         if v.type == "Real":
             self.fmu.setReal([v.valueReference], [float(value)])
-        elif v.type in ("Integer", "Enumeration"):
+        elif v.type == "Integer":
             self.fmu.setInteger([v.valueReference], [int(value)])
         elif v.type == "Boolean":
             self.fmu.setBoolean([v.valueReference], [bool(value)])
@@ -119,15 +119,22 @@ class TireFMU:
         return False
 
 
-def enumeration_value(fmu_path, type_name, item):
-    """The integer of an enumeration item, read from the model description."""
+def selector_values(fmu_path, variable):
+    """The values an Integer selector takes, {name: value}, as its description lists them
+    (`…; values: 1 = rigidRotation (…); 2 = constantSpeed (…)`)."""
     md, _ = _unpacked(str(fmu_path))
-    for t in md.typeDefinitions:
-        if t.name == type_name:
-            for i in t.items:
-                if i.name == item:
-                    return int(i.value)
-    raise KeyError(f"{type_name}.{item}")
+    v = next(v for v in md.modelVariables if v.name == variable)
+    _, listed = v.description.split("; values: ", 1)
+    values = {}
+    for entry in listed.split("; "):
+        number, rest = entry.split(" = ", 1)
+        values[rest.split(" (", 1)[0]] = int(number)
+    return values
+
+
+def selector(fmu_path, variable, item):
+    """The integer of one selector value: selector(fmu, "wheel.mode", "integrated") == 2."""
+    return selector_values(fmu_path, variable)[item]
 
 
 def preset(fmu_path, name):

@@ -38,7 +38,7 @@ fn assert_rejected(from: &str, to: &str, expected: &str) {
 #[test]
 fn the_real_description_passes() {
     let md = check_description(&real_description()).unwrap_or_else(|e| panic!("{e:?}"));
-    assert_eq!(md.model_variables.variables.len(), 24 + 5 + 15 + 6 * 41);
+    assert_eq!(md.model_variables.variables.len(), 25 + 5 + 15 + 6 * 41);
 }
 
 #[test]
@@ -142,6 +142,60 @@ fn schema_order_and_escaping_are_checked() {
         "{errors:?}"
     );
     assert_rejected("&lt;= 0 is a wheel", "<= 0 is a wheel", "unescaped '<'");
+}
+
+#[test]
+fn selectors_must_list_their_values_from_min_to_max() {
+    // The four selectors are Integers whose descriptions list every value.
+    let md = check_description(&real_description()).unwrap();
+    let selectors: Vec<_> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter_map(|v| {
+            build_script::selector_items(v)
+                .unwrap()
+                .map(|i| (v.name.clone(), i))
+        })
+        .collect();
+    let names: Vec<&str> = selectors.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "contact.kinematics",
+            "pressure.shape",
+            "friction.law",
+            "wheel.mode"
+        ]
+    );
+    assert!(selectors.iter().all(|(_, items)| items.len() == 2));
+    assert_rejected(
+        "2 = constantSpeed (classic brush",
+        "3 = constantSpeed (classic brush",
+        "must run from min 1 to max 2",
+    );
+    assert_rejected("2 = exponential (mu", "2 = linear (mu", "listed twice");
+    assert_rejected("2 = limited (the", "2 = Limited (the", "lowerCamelCase");
+    assert_rejected(
+        r#"<Integer min="1" max="2" start="1"/>"#,
+        r#"<Integer start="1"/>"#,
+        "needs an integer min and max",
+    );
+    // Enumerations are refused outright: libcosim and ecos ignore them.
+    let enumeration = real_description()
+        .replacen(r#"<Integer min="1" max="2" start="1"/>"#, r#"<Enumeration declaredType="K" start="1"/>"#, 1)
+        .replacen(
+            "  <LogCategories>",
+            "  <TypeDefinitions>\n    <SimpleType name=\"K\">\n      <Enumeration>\n        <Item name=\"a\" value=\"1\"/>\n      </Enumeration>\n    </SimpleType>\n  </TypeDefinitions>\n  <LogCategories>",
+            1,
+        );
+    let errors = check_description(&enumeration).err().unwrap_or_default();
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains("libcosim and ecos ignore")),
+        "{errors:?}"
+    );
 }
 
 #[test]

@@ -23,7 +23,7 @@ fn params(kinematics: Kinematics, law: FrictionLaw, scale: f64, n: usize) -> Mod
     p
 }
 
-/// Inputs at a brake slip s = (V − ω·re)/max(V, ω·re), for V > 0.
+/// Inputs at a brake slip s = (V − ω·re)/max(V, ω·re), for V > 0, on the road of `p`.
 fn at_slip(p: &ModelParams, load_n: f64, inflation_pa: f64, speed: f64, slip: f64) -> Inputs {
     let c = Contact::new(&p.tire, p.pressure, load_n, inflation_pa).unwrap();
     let rolling = if slip >= 0.0 {
@@ -37,6 +37,8 @@ fn at_slip(p: &ModelParams, load_n: f64, inflation_pa: f64, speed: f64, slip: f6
         speed_m_per_s: speed,
         wheel_speed_rad_per_s: rolling / c.free_rolling_radius_m,
         brake_torque_nm: 0.0,
+        drive_torque_nm: 0.0,
+        road_scale: p.friction.road_scale,
     }
 }
 

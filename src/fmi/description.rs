@@ -47,4 +47,23 @@ impl<V> VariableInfo<V> {
     }
 }
 
+/// A selector set to a value its description does not list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct UnknownSelectorValue {
+    pub variable: &'static str,
+    pub value: i32,
+    /// The values it takes, as `1 = name, 2 = other`.
+    pub valid: &'static str,
+}
+
+impl std::fmt::Display for UnknownSelectorValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} = {} is not one of its values ({})",
+            self.variable, self.value, self.valid
+        )
+    }
+}
+
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));

@@ -1,8 +1,8 @@
 //! The values of parameters and inputs, mapped onto the physics types.
 
 use super::description::{
-    items, BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES, INTEGER_VARIABLES,
-    REAL_VARIABLES,
+    selectors, BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES,
+    INTEGER_VARIABLES, REAL_VARIABLES,
 };
 use crate::physics::{
     FrictionLaw, FrictionParams, Inputs, Kinematics, LowSpeedDamping, ModelParams, PressureShape,
@@ -15,16 +15,74 @@ pub struct Settings {
     pub tire: TireParams,
     pub tread_stiffness_n_per_m3: f64,
     pub element_count: i32,
-    pub kinematics: i32,
-    pub pressure_shape: i32,
+    pub kinematics: selectors::ContactKinematics,
+    pub pressure_shape: selectors::PressureShape,
     pub pressure_limit_pa: f64,
+    /// The friction law's parameters; its road scale is the input `friction.scale`, kept in
+    /// [`Inputs::road_scale`].
     pub friction: FrictionParams,
-    pub friction_law: i32,
-    pub wheel_mode: i32,
+    pub friction_law: selectors::FrictionLaw,
+    pub wheel_mode: selectors::WheelMode,
     pub wheel_inertia_kg_m2: f64,
     pub damping: LowSpeedDamping,
     pub steady_start: bool,
+    /// Whether `omega` was set before initialization ended: an integrated wheel then starts
+    /// there, else at free rolling.
+    pub omega_set_at_start: bool,
     pub inputs: Inputs,
+}
+
+/// The slot of an input variable in [`Inputs`] (values, or their time derivatives); None for
+/// parameters and outputs.
+pub fn input_mut(inputs: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
+    use RealVariable::*;
+    Some(match v {
+        FrictionScale => &mut inputs.road_scale,
+        Fz => &mut inputs.load_n,
+        Pa => &mut inputs.inflation_pa,
+        V => &mut inputs.speed_m_per_s,
+        Omega => &mut inputs.wheel_speed_rad_per_s,
+        Tb => &mut inputs.brake_torque_nm,
+        Td => &mut inputs.drive_torque_nm,
+        TireR0
+        | TireWc
+        | TireC1
+        | TireC2
+        | TirePo
+        | TireA
+        | TireB
+        | TreadKx
+        | PressurePLim
+        | FrictionMu0
+        | FrictionMuMin
+        | FrictionMuK
+        | FrictionBeta
+        | FrictionVS
+        | WheelJ
+        | TreadLowSpeedDamping
+        | TreadDampingFadeSpeed
+        | Fx
+        | Mu
+        | Slip
+        | Lambda0
+        | OmegaWheel
+        | OmegaDot
+        | DR
+        | Lc
+        | H
+        | Re
+        | PMax
+        | XC
+        | AdhesionFraction
+        | VSlideMax
+        | FrictionPower
+        | ContactX(_)
+        | ContactP(_)
+        | ContactVSlip(_)
+        | ContactVSlide(_)
+        | ContactMu(_)
+        | ContactTau(_) => return None,
+    })
 }
 
 impl Settings {
@@ -35,15 +93,16 @@ impl Settings {
             tire: physics.tire,
             tread_stiffness_n_per_m3: physics.tread_stiffness_n_per_m3,
             element_count: physics.element_count as i32,
-            kinematics: items::KINEMATICS_RIGID_ROTATION,
-            pressure_shape: items::PRESSURE_SHAPE_PARABOLIC,
+            kinematics: selectors::ContactKinematics::RigidRotation,
+            pressure_shape: selectors::PressureShape::Parabolic,
             pressure_limit_pa: 0.0,
             friction: physics.friction,
-            friction_law: items::FRICTION_LAW_LINEAR,
-            wheel_mode: items::WHEEL_MODE_PRESCRIBED,
+            friction_law: selectors::FrictionLaw::Linear,
+            wheel_mode: selectors::WheelMode::Prescribed,
             wheel_inertia_kg_m2: physics.wheel.inertia_kg_m2,
             damping: physics.damping,
             steady_start: true,
+            omega_set_at_start: false,
             inputs: Inputs::table6(&physics.tire),
         };
         for info in REAL_VARIABLES {
@@ -52,13 +111,14 @@ impl Settings {
             }
         }
         for info in INTEGER_VARIABLES {
-            if let (Some(slot), Some(start)) = (s.integer_mut(info.variable), info.start) {
-                *slot = start as i32;
+            if let Some(start) = info.start {
+                s.set_integer(info.variable, start as i32)
+                    .expect("build.rs checked every start value against the listed values");
             }
         }
         for info in BOOLEAN_VARIABLES {
-            if let (Some(slot), Some(start)) = (s.boolean_mut(info.variable), info.start) {
-                *slot = start != 0.0;
+            if let Some(start) = info.start {
+                *s.boolean_mut(info.variable) = start != 0.0;
             }
         }
         s
@@ -80,35 +140,50 @@ impl Settings {
             FrictionMu0 => &mut self.friction.static_coefficient,
             FrictionMuMin => &mut self.friction.minimum_coefficient,
             FrictionMuK => &mut self.friction.kinetic_coefficient,
-            FrictionScale => &mut self.friction.road_scale,
             FrictionBeta => &mut self.friction.speed_decay_s_per_m,
             FrictionVS => &mut self.friction.stribeck_speed_m_per_s,
             WheelJ => &mut self.wheel_inertia_kg_m2,
             TreadLowSpeedDamping => &mut self.damping.time_s,
             TreadDampingFadeSpeed => &mut self.damping.fade_speed_m_per_s,
-            Fz => &mut self.inputs.load_n,
-            Pa => &mut self.inputs.inflation_pa,
-            V => &mut self.inputs.speed_m_per_s,
-            Omega => &mut self.inputs.wheel_speed_rad_per_s,
-            Tb => &mut self.inputs.brake_torque_nm,
-            _ => return None,
+            FrictionScale | Fz | Pa | V | Omega | Tb | Td => return input_mut(&mut self.inputs, v),
+            Fx | Mu | Slip | Lambda0 | OmegaWheel | OmegaDot | DR | Lc | H | Re | PMax | XC
+            | AdhesionFraction | VSlideMax | FrictionPower | ContactX(_) | ContactP(_)
+            | ContactVSlip(_) | ContactVSlide(_) | ContactMu(_) | ContactTau(_) => return None,
         })
     }
 
-    pub fn integer_mut(&mut self, v: IntegerVariable) -> Option<&mut i32> {
-        use IntegerVariable::*;
-        Some(match v {
-            TreadN => &mut self.element_count,
-            ContactKinematics => &mut self.kinematics,
-            PressureShape => &mut self.pressure_shape,
-            FrictionLaw => &mut self.friction_law,
-            WheelMode => &mut self.wheel_mode,
-        })
-    }
-
-    pub fn boolean_mut(&mut self, v: BooleanVariable) -> Option<&mut bool> {
+    pub fn integer(&self, v: IntegerVariable) -> i32 {
         match v {
-            BooleanVariable::InitSteady => Some(&mut self.steady_start),
+            IntegerVariable::TreadN => self.element_count,
+            IntegerVariable::ContactKinematics => self.kinematics.into(),
+            IntegerVariable::PressureShape => self.pressure_shape.into(),
+            IntegerVariable::FrictionLaw => self.friction_law.into(),
+            IntegerVariable::WheelMode => self.wheel_mode.into(),
+        }
+    }
+
+    /// Sets an Integer; a selector refuses a value its description does not list.
+    pub fn set_integer(&mut self, v: IntegerVariable, value: i32) -> Result<(), String> {
+        let unknown = |e: super::description::UnknownSelectorValue| e.to_string();
+        match v {
+            IntegerVariable::TreadN => self.element_count = value,
+            IntegerVariable::ContactKinematics => {
+                self.kinematics = value.try_into().map_err(unknown)?
+            }
+            IntegerVariable::PressureShape => {
+                self.pressure_shape = value.try_into().map_err(unknown)?
+            }
+            IntegerVariable::FrictionLaw => {
+                self.friction_law = value.try_into().map_err(unknown)?
+            }
+            IntegerVariable::WheelMode => self.wheel_mode = value.try_into().map_err(unknown)?,
+        }
+        Ok(())
+    }
+
+    pub fn boolean_mut(&mut self, v: BooleanVariable) -> &mut bool {
+        match v {
+            BooleanVariable::InitSteady => &mut self.steady_start,
         }
     }
 
@@ -124,37 +199,35 @@ impl Settings {
         Ok(())
     }
 
-    /// The physics parameters these settings describe (enumerations already range-checked).
+    /// The physics parameters these settings describe.
     pub fn model_params(&self) -> ModelParams {
+        use selectors as s;
         ModelParams {
             tire: self.tire,
             tread_stiffness_n_per_m3: self.tread_stiffness_n_per_m3,
             element_count: self.element_count.max(0) as usize,
-            kinematics: if self.kinematics == items::KINEMATICS_CONSTANT_SPEED {
-                Kinematics::ConstantSpeed
-            } else {
-                Kinematics::RigidRotation
+            kinematics: match self.kinematics {
+                s::ContactKinematics::RigidRotation => Kinematics::RigidRotation,
+                s::ContactKinematics::ConstantSpeed => Kinematics::ConstantSpeed,
             },
-            pressure: if self.pressure_shape == items::PRESSURE_SHAPE_LIMITED {
-                PressureShape::Limited {
+            pressure: match self.pressure_shape {
+                s::PressureShape::Parabolic => PressureShape::Parabolic,
+                s::PressureShape::Limited => PressureShape::Limited {
                     limit_pa: self.pressure_limit_pa,
-                }
-            } else {
-                PressureShape::Parabolic
+                },
             },
             friction: FrictionParams {
-                law: if self.friction_law == items::FRICTION_LAW_EXPONENTIAL {
-                    FrictionLaw::Exponential
-                } else {
-                    FrictionLaw::Linear
+                law: match self.friction_law {
+                    s::FrictionLaw::Linear => FrictionLaw::Linear,
+                    s::FrictionLaw::Exponential => FrictionLaw::Exponential,
                 },
+                road_scale: self.inputs.road_scale,
                 ..self.friction
             },
             wheel: WheelParams {
-                mode: if self.wheel_mode == items::WHEEL_MODE_INTEGRATED {
-                    WheelMode::Integrated
-                } else {
-                    WheelMode::Prescribed
+                mode: match self.wheel_mode {
+                    s::WheelMode::Prescribed => WheelMode::Prescribed,
+                    s::WheelMode::Integrated => WheelMode::Integrated,
                 },
                 inertia_kg_m2: self.wheel_inertia_kg_m2,
             },
@@ -179,6 +252,8 @@ mod tests {
         assert_eq!(s.inputs.load_n, table6.load_n);
         assert_eq!(s.inputs.inflation_pa, table6.inflation_pa);
         assert_eq!(s.inputs.speed_m_per_s, table6.speed_m_per_s);
+        assert_eq!(s.inputs.road_scale, 1.0);
+        assert_eq!(s.inputs.drive_torque_nm, 0.0);
         assert!(
             (s.inputs.wheel_speed_rad_per_s / table6.wheel_speed_rad_per_s - 1.0).abs() < 1e-15
         );
@@ -187,5 +262,29 @@ mod tests {
             crate::physics::model::DEFAULT_PRESSURE_LIMIT_PA
         );
         assert!(s.steady_start);
+    }
+
+    #[test]
+    fn selectors_refuse_values_their_description_does_not_list() {
+        let mut s = Settings::from_start_values();
+        for v in [
+            IntegerVariable::ContactKinematics,
+            IntegerVariable::PressureShape,
+            IntegerVariable::FrictionLaw,
+            IntegerVariable::WheelMode,
+        ] {
+            for bad in [0, 3, -1, i32::MAX] {
+                let before = s;
+                let e = s.set_integer(v, bad).unwrap_err();
+                assert!(
+                    e.contains(&format!(" = {bad} is not one of its values (1 = ")),
+                    "{e}"
+                );
+                assert_eq!(s, before);
+            }
+            s.set_integer(v, 2).unwrap();
+            assert_eq!(s.integer(v), 2);
+        }
+        assert_eq!(s.wheel_mode, selectors::WheelMode::Integrated);
     }
 }

@@ -4,16 +4,17 @@
 use std::path::PathBuf;
 
 use super::description::{
-    boolean_variable, integer_variable, real_variable, Causality, RealVariable, Variability,
-    VariableInfo, LOG_CATEGORIES,
+    boolean_variable, integer_variable, real_variable, selectors, Causality, RealVariable,
+    Variability, VariableInfo, LOG_CATEGORIES, REAL_VARIABLES,
 };
-use super::settings::Settings;
+use super::settings::{input_mut, Settings};
 use super::snapshot::Snapshot;
 use super::state::MachineState;
 use super::status::{Category, Failure, FmiResult, Status};
 use crate::physics::geometry::MAX_DEFLECTION_RATIO;
 use crate::physics::{
-    ContactError, ContactModel, ContactReport, Excursion, Inputs, ProfilePoint, Start,
+    free_rolling_spin, ContactError, ContactModel, ContactReport, Excursion, Inputs, ModelParams,
+    ProfilePoint, Start, WheelMode,
 };
 
 /// Number of sample points of each `contact.*` array.
@@ -81,6 +82,7 @@ impl Outputs {
     fn real(&mut self, model: &ContactModel, v: RealVariable) -> Option<f64> {
         use RealVariable::*;
         let profile = |o: &mut Outputs| *o.profile.get_or_insert_with(|| Profile::of(model));
+        let report = |o: &mut Outputs| *o.report.get_or_insert_with(|| model.report());
         Some(match v {
             ContactX(i) => profile(self).x_m[i],
             ContactP(i) => profile(self).points[i].pressure_pa,
@@ -88,27 +90,45 @@ impl Outputs {
             ContactVSlide(i) => profile(self).points[i].sliding_speed_m_per_s,
             ContactMu(i) => profile(self).points[i].available_mu,
             ContactTau(i) => profile(self).points[i].stress_pa,
-            scalar => {
-                let r = self.report.get_or_insert_with(|| model.report());
-                match scalar {
-                    Fx => r.longitudinal_force_n,
-                    Mu => r.friction_coefficient,
-                    Slip => r.slip,
-                    Lambda0 => r.centre_slip,
-                    OmegaWheel => r.wheel_speed_rad_per_s,
-                    OmegaDot => r.wheel_acceleration_rad_per_s2,
-                    DR => r.deflection_m,
-                    Lc => r.contact_length_m,
-                    H => r.loaded_radius_m,
-                    Re => r.free_rolling_radius_m,
-                    PMax => r.peak_pressure_pa,
-                    XC => r.breakaway_x_m,
-                    AdhesionFraction => r.adhesion_fraction,
-                    VSlideMax => r.max_sliding_speed_m_per_s,
-                    FrictionPower => r.friction_power_w,
-                    _ => return None,
-                }
-            }
+            Fx => report(self).longitudinal_force_n,
+            Mu => report(self).friction_coefficient,
+            Slip => report(self).slip,
+            Lambda0 => report(self).centre_slip,
+            OmegaWheel => report(self).wheel_speed_rad_per_s,
+            OmegaDot => report(self).wheel_acceleration_rad_per_s2,
+            DR => report(self).deflection_m,
+            Lc => report(self).contact_length_m,
+            H => report(self).loaded_radius_m,
+            Re => report(self).free_rolling_radius_m,
+            PMax => report(self).peak_pressure_pa,
+            XC => report(self).breakaway_x_m,
+            AdhesionFraction => report(self).adhesion_fraction,
+            VSlideMax => report(self).max_sliding_speed_m_per_s,
+            FrictionPower => report(self).friction_power_w,
+            TireR0
+            | TireWc
+            | TireC1
+            | TireC2
+            | TirePo
+            | TireA
+            | TireB
+            | TreadKx
+            | PressurePLim
+            | FrictionMu0
+            | FrictionMuMin
+            | FrictionMuK
+            | FrictionScale
+            | FrictionBeta
+            | FrictionVS
+            | WheelJ
+            | TreadLowSpeedDamping
+            | TreadDampingFadeSpeed
+            | Fz
+            | Pa
+            | V
+            | Omega
+            | Tb
+            | Td => return None,
         })
     }
 }
@@ -130,6 +150,10 @@ pub struct Slave {
 /// a panic inside an export becomes fmi2Fatal and a log line. Production builds have no trigger.
 #[cfg(feature = "panic-probe")]
 pub const PANIC_PROBE_VALUE_REFERENCE: u32 = 0xDEAD;
+
+/// The communication steps the unit is tested for [s]; others are stepped with a warning.
+pub const MIN_TESTED_STEP_S: f64 = 1e-6;
+pub const MAX_TESTED_STEP_S: f64 = 1.0;
 
 /// Relative tolerance on the communication point, for masters that compute it as t0 + n·h.
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -235,6 +259,8 @@ impl Slave {
         const F: &str = "fmi2ExitInitializationMode";
         let model = self.build_model(F)?;
         let excursion = Excursion::of(model.contact());
+        // The input `omega` now reads the spin the wheel started at.
+        self.core.settings.inputs.wheel_speed_rad_per_s = model.wheel_speed_rad_per_s();
         self.core.model = Some(model);
         self.outputs = None;
         self.core.state = MachineState::StepComplete;
@@ -265,17 +291,26 @@ impl Slave {
         } else {
             Start::Undeformed
         };
-        ContactModel::new(
-            self.core.settings.model_params(),
-            &self.core.settings.inputs,
-            start,
-        )
-        .map_err(|e| {
+        let params = self.core.settings.model_params();
+        let blame = |e: ContactError| {
             Failure::error(format!(
                 "{function}: {} describe no contact: {e}",
                 culprits(&e)
             ))
-        })
+        };
+        ContactModel::new(params, &self.initial_inputs(&params).map_err(blame)?, start)
+            .map_err(blame)
+    }
+
+    /// The inputs the model starts from: an integrated wheel whose `omega` was not set
+    /// before initialization ended rolls free at the initial V.
+    fn initial_inputs(&self, params: &ModelParams) -> Result<Inputs, ContactError> {
+        let settings = &self.core.settings;
+        let mut inputs = settings.inputs;
+        if params.wheel.mode == WheelMode::Integrated && !settings.omega_set_at_start {
+            inputs.wheel_speed_rad_per_s = free_rolling_spin(params, &inputs)?;
+        }
+        Ok(inputs)
     }
 
     pub fn terminate(&mut self) -> FmiResult {
@@ -321,10 +356,7 @@ impl Slave {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = integer_variable(*vr)
                 .ok_or_else(|| unknown("fmi2GetInteger", "Integer or Enumeration", *vr))?;
-            let mut settings = self.core.settings;
-            *value = *settings
-                .integer_mut(info.variable)
-                .expect("every Integer is a parameter");
+            *value = self.core.settings.integer(info.variable);
         }
         Ok(Status::Ok)
     }
@@ -334,9 +366,7 @@ impl Slave {
             let info =
                 boolean_variable(*vr).ok_or_else(|| unknown("fmi2GetBoolean", "Boolean", *vr))?;
             let mut settings = self.core.settings;
-            *value = *settings
-                .boolean_mut(info.variable)
-                .expect("every Boolean is a parameter");
+            *value = *settings.boolean_mut(info.variable);
         }
         Ok(Status::Ok)
     }
@@ -427,8 +457,17 @@ impl Slave {
             *candidate
                 .real_mut(info.variable)
                 .expect("settable variables have a slot") = *value;
+            if info.variable == RealVariable::Omega && self.core.state != MachineState::StepComplete
+            {
+                candidate.omega_set_at_start = true;
+            }
         }
         self.commit(F, candidate)?;
+        let integrated = self.core.settings.wheel_mode == selectors::WheelMode::Integrated;
+        let omega = real_variable_named(RealVariable::Omega);
+        let ignored_omega = integrated
+            && self.core.state == MachineState::StepComplete
+            && vrs.contains(&omega.value_reference);
         // A newly set input holds until its derivative is given again.
         for vr in vrs {
             if let Some(rate) = real_variable(*vr)
@@ -436,6 +475,14 @@ impl Slave {
             {
                 *rate = 0.0;
             }
+        }
+        if ignored_omega {
+            self.log(
+                Status::Warning,
+                Category::StatusWarning,
+                &format!("{F}: omega is only the initial spin of the integrated wheel (wheel.mode = 2); after initialization the unit integrates the spin from Fx, Tb and Td, so the value set has no effect (read omegaWheel for the spin)"),
+            );
+            return Ok(Status::Warning);
         }
         Ok(Status::Ok)
     }
@@ -481,9 +528,9 @@ impl Slave {
                 integer_variable(*vr).ok_or_else(|| unknown(F, "Integer or Enumeration", *vr))?;
             self.check_settable(F, info)?;
             Self::check_value(F, info, *value as f64)?;
-            *candidate
-                .integer_mut(info.variable)
-                .expect("every Integer is a parameter") = *value;
+            candidate
+                .set_integer(info.variable, *value)
+                .map_err(|why| Failure::error(format!("{F}: {why}; the value stays unchanged")))?;
         }
         self.commit(F, candidate)
     }
@@ -494,9 +541,7 @@ impl Slave {
         for (vr, value) in vrs.iter().zip(values) {
             let info = boolean_variable(*vr).ok_or_else(|| unknown(F, "Boolean", *vr))?;
             self.check_settable(F, info)?;
-            *candidate
-                .boolean_mut(info.variable)
-                .expect("every Boolean is a parameter") = *value;
+            *candidate.boolean_mut(info.variable) = *value;
         }
         self.commit(F, candidate)
     }
@@ -518,6 +563,7 @@ impl Slave {
             )));
         }
         let end_time = communication_point_s + step_s;
+        let untested_step = !(MIN_TESTED_STEP_S..=MAX_TESTED_STEP_S).contains(&step_s);
         if let Some(stop) = self.core.stop_time_s {
             if end_time > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
@@ -526,14 +572,7 @@ impl Slave {
             }
         }
         let start = self.core.settings.inputs;
-        let r = self.core.input_rates;
-        let end = Inputs {
-            load_n: start.load_n + step_s * r.load_n,
-            inflation_pa: start.inflation_pa + step_s * r.inflation_pa,
-            speed_m_per_s: start.speed_m_per_s + step_s * r.speed_m_per_s,
-            wheel_speed_rad_per_s: start.wheel_speed_rad_per_s + step_s * r.wheel_speed_rad_per_s,
-            brake_torque_nm: start.brake_torque_nm + step_s * r.brake_torque_nm,
-        };
+        let end = start.after(&self.core.input_rates, step_s);
         let ramped = end != start;
         let model = self
             .core
@@ -567,10 +606,19 @@ impl Slave {
             self.core.settings.inputs = end;
             self.core.input_rates = Inputs::default();
         }
-        Ok(match report.entered_excursion {
+        let mut status = match report.entered_excursion {
             Some(x) => self.warn_excursion(F, &x),
             None => Status::Ok,
-        })
+        };
+        if untested_step {
+            self.log(
+                Status::Warning,
+                Category::StatusWarning,
+                &format!("{F}: communicationStepSize = {step_s} s is outside [{MIN_TESTED_STEP_S}, {MAX_TESTED_STEP_S}] s, the range the unit is tested for; stepped, but check the results"),
+            );
+            status = Status::Warning;
+        }
+        Ok(status)
     }
 
     pub fn last_successful_time(&self) -> f64 {
@@ -609,16 +657,18 @@ fn culprits(e: &ContactError) -> String {
     }
 }
 
-/// Where the time derivative of a continuous input is kept.
+/// Where the time derivative of a continuous input is kept: the input's own slot in a second
+/// [`Inputs`]; None for parameters and outputs.
 fn rate_slot(rates: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
-    Some(match v {
-        RealVariable::Fz => &mut rates.load_n,
-        RealVariable::Pa => &mut rates.inflation_pa,
-        RealVariable::V => &mut rates.speed_m_per_s,
-        RealVariable::Omega => &mut rates.wheel_speed_rad_per_s,
-        RealVariable::Tb => &mut rates.brake_torque_nm,
-        _ => return None,
-    })
+    input_mut(rates, v)
+}
+
+/// The description's entry of a Real variable.
+fn real_variable_named(v: RealVariable) -> &'static VariableInfo<RealVariable> {
+    REAL_VARIABLES
+        .iter()
+        .find(|info| info.variable == v)
+        .expect("every RealVariable comes from the description")
 }
 
 fn unknown(function: &str, kind: &str, vr: u32) -> Failure {

@@ -21,8 +21,8 @@ pub use friction::{FrictionLaw, FrictionParams};
 pub use geometry::{Contact, TireParams};
 pub use kinematics::Kinematics;
 pub use model::{
-    ContactModel, ContactReport, Excursion, Inputs, LowSpeedDamping, ModelParams, ProfilePoint,
-    Start, StepReport,
+    free_rolling_spin, ContactModel, ContactReport, Excursion, Inputs, LowSpeedDamping,
+    ModelParams, ProfilePoint, Start, StepReport,
 };
 pub use pressure::PressureShape;
 pub use steady::{SteadySolution, SteadyTotals};

@@ -138,7 +138,6 @@ impl ModelParams {
         non_negative("friction.muK", f.kinetic_coefficient)?;
         non_negative("friction.beta", f.speed_decay_s_per_m)?;
         positive("friction.vS", f.stribeck_speed_m_per_s)?;
-        non_negative("friction.scale", f.road_scale)?;
         positive("wheel.J", self.wheel.inertia_kg_m2)?;
         non_negative("tread.lowSpeedDamping", self.damping.time_s)?;
         positive("tread.dampingFadeSpeed", self.damping.fade_speed_m_per_s)?;
@@ -160,6 +159,13 @@ impl ModelParams {
     fn tread_law(&self) -> TreadLaw<'_> {
         TreadLaw::new(self.tread_stiffness_n_per_m3, &self.friction)
     }
+
+    /// These parameters on the road of `inputs`: the friction's road scale is an input.
+    pub fn on_road(&self, inputs: &Inputs) -> ModelParams {
+        let mut p = *self;
+        p.friction.road_scale = inputs.road_scale;
+        p
+    }
 }
 
 /// What the unit is driven with over a step (all zero by `Default`).
@@ -175,6 +181,11 @@ pub struct Inputs {
     pub wheel_speed_rad_per_s: f64,
     /// Tb ≥ 0, brake torque magnitude [N·m].
     pub brake_torque_nm: f64,
+    /// Td, drive torque on the wheel, signed, > 0 drives forward [N·m].
+    pub drive_torque_nm: f64,
+    /// Road friction: multiplies the friction law (1 dry). The model copies it into its
+    /// [`FrictionParams::road_scale`] at every substep.
+    pub road_scale: f64,
 }
 
 impl Inputs {
@@ -188,6 +199,8 @@ impl Inputs {
             speed_m_per_s,
             wheel_speed_rad_per_s: (1.0 - 0.15) * speed_m_per_s / h,
             brake_torque_nm: 0.0,
+            drive_torque_nm: 0.0,
+            road_scale: 1.0,
         }
     }
 
@@ -196,6 +209,8 @@ impl Inputs {
         finite("pa", self.inflation_pa)?;
         finite("V", self.speed_m_per_s)?;
         finite("omega", self.wheel_speed_rad_per_s)?;
+        finite("Td", self.drive_torque_nm)?;
+        non_negative("friction.scale", self.road_scale)?;
         non_negative("Tb", self.brake_torque_nm)
     }
 
@@ -209,6 +224,20 @@ impl Inputs {
         }
     }
 
+    /// The inputs `dt` later when each changes at the rate given in `rates`.
+    pub fn after(&self, rates: &Inputs, dt: f64) -> Inputs {
+        let l = |a: f64, rate: f64| a + dt * rate;
+        Inputs {
+            load_n: l(self.load_n, rates.load_n),
+            inflation_pa: l(self.inflation_pa, rates.inflation_pa),
+            speed_m_per_s: l(self.speed_m_per_s, rates.speed_m_per_s),
+            wheel_speed_rad_per_s: l(self.wheel_speed_rad_per_s, rates.wheel_speed_rad_per_s),
+            brake_torque_nm: l(self.brake_torque_nm, rates.brake_torque_nm),
+            drive_torque_nm: l(self.drive_torque_nm, rates.drive_torque_nm),
+            road_scale: l(self.road_scale, rates.road_scale),
+        }
+    }
+
     fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
         let l = |a: f64, b: f64| a + s * (b - a);
         Inputs {
@@ -217,6 +246,8 @@ impl Inputs {
             speed_m_per_s: l(self.speed_m_per_s, other.speed_m_per_s),
             wheel_speed_rad_per_s: l(self.wheel_speed_rad_per_s, other.wheel_speed_rad_per_s),
             brake_torque_nm: l(self.brake_torque_nm, other.brake_torque_nm),
+            drive_torque_nm: l(self.drive_torque_nm, other.drive_torque_nm),
+            road_scale: l(self.road_scale, other.road_scale),
         }
     }
 }
@@ -262,6 +293,17 @@ impl StepReport {
         }
         *was_saturated = contact.is_saturated();
     }
+}
+
+/// ω = V/re for the contact of these inputs: a wheel rolling free at speed V.
+pub fn free_rolling_spin(params: &ModelParams, inputs: &Inputs) -> Result<f64, ContactError> {
+    let c = Contact::new(
+        &params.tire,
+        params.pressure,
+        inputs.load_n,
+        inputs.inflation_pa,
+    )?;
+    Ok(inputs.speed_m_per_s / c.free_rolling_radius_m)
 }
 
 /// How the tread starts.
@@ -387,7 +429,7 @@ impl ContactModel {
     /// A model from a saved state, checked for consistency first: an invalid state is an
     /// error, never a model that breaks later.
     pub fn from_state(state: ModelState) -> Result<ContactModel, ContactError> {
-        let p = state.params;
+        let p = state.params.on_road(&state.inputs);
         p.validate()?;
         state.inputs.validate()?;
         if state.elements.len() != p.element_count {
@@ -442,6 +484,7 @@ impl ContactModel {
     }
 
     pub fn new(params: ModelParams, initial: &Inputs, start: Start) -> Result<Self, ContactError> {
+        let params = params.on_road(initial);
         params.validate()?;
         initial.validate()?;
         let contact = Contact::new(
@@ -480,12 +523,14 @@ impl ContactModel {
         &self.contact
     }
 
-    /// Changes the friction law between steps (its parameters are tunable).
+    /// Changes the friction law between steps (its parameters are tunable); the road scale
+    /// stays the one of the inputs.
     pub fn set_friction(&mut self, friction: FrictionParams) -> Result<(), ContactError> {
         let candidate = ModelParams {
             friction,
             ..self.params
-        };
+        }
+        .on_road(&self.inputs);
         candidate.validate()?;
         self.params = candidate;
         Ok(())
@@ -523,7 +568,6 @@ impl ContactModel {
         } else {
             contact_start
         };
-        let law = p.tread_law();
         let mut report = StepReport::default();
         let mut was_saturated = self.contact.is_saturated();
         let mut elapsed = 0.0;
@@ -551,6 +595,8 @@ impl ContactModel {
                 0.0
             };
             let speed = self.direction * inputs.speed_m_per_s;
+            let on_road = p.on_road(&inputs);
+            let law = on_road.tread_law();
             let substep;
             let integrals = if !contact.is_loaded() {
                 self.tread.unload();
@@ -599,7 +645,7 @@ impl ContactModel {
                 WheelMode::Prescribed => omega,
                 WheelMode::Integrated => wheel::spin(
                     omega,
-                    -force * contact.loaded_radius_m,
+                    -force * contact.loaded_radius_m + inputs.drive_torque_nm,
                     inputs.brake_torque_nm,
                     p.wheel.inertia_kg_m2,
                     substep,
@@ -611,8 +657,10 @@ impl ContactModel {
         // Leave the contact (and its nodes) as the end inputs define it, so that the state is
         // a function of what `state()` saves.
         report.note(&contact_end, &mut was_saturated);
+        self.params = p.on_road(end);
         self.contact = contact_end;
-        self.tread.refresh_nodes(&contact_end, p.kinematics, &law);
+        self.tread
+            .refresh_nodes(&contact_end, p.kinematics, &self.params.tread_law());
         self.inputs = *end;
         if p.wheel.mode == WheelMode::Prescribed {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
@@ -734,7 +782,7 @@ impl ContactModel {
             wheel_speed_rad_per_s: omega,
             wheel_acceleration_rad_per_s2: wheel::angular_acceleration(
                 omega,
-                -fx * c.loaded_radius_m,
+                -fx * c.loaded_radius_m + self.inputs.drive_torque_nm,
                 self.inputs.brake_torque_nm,
                 self.params.wheel.inertia_kg_m2,
             ),

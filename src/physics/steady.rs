@@ -80,6 +80,7 @@ pub fn solve_into(
     params: &ModelParams,
     inputs: &Inputs,
 ) -> Result<(), ContactError> {
+    let params = &params.on_road(inputs);
     params.validate()?;
     let contact = Contact::new(
         &params.tire,

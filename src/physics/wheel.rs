@@ -1,4 +1,5 @@
-//! Wheel spin (model.md §7): J·dω/dt = −Fx·h − Tb·sgn(ω), the brake a Coulomb torque.
+//! Wheel spin (model.md §7): J·dω/dt = −Fx·h + Td − Tb·sgn(ω), the brake a Coulomb torque;
+//! `tire_torque_nm` below is −Fx·h + Td, everything on the wheel but the brake.
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum WheelMode {
@@ -25,7 +26,8 @@ impl Default for WheelParams {
 }
 
 /// dω/dt with the brake as a Coulomb torque: a stopped wheel stays stopped while the tire's
-/// torque −Fx·h does not exceed Tb; otherwise the brake opposes the motion (or the tire torque).
+/// and drive torque −Fx·h + Td does not exceed Tb; otherwise the brake opposes the motion (or
+/// that torque).
 pub fn angular_acceleration(
     omega_rad_per_s: f64,
     tire_torque_nm: f64,

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from tire_fmu import TireFMU, enumeration_value
+from tire_fmu import TireFMU, selector
 
 
 def free_rolling_spin(fmu_path, V, Fz, pa, **start):
@@ -28,7 +28,7 @@ def held_force(fmu_path, start, steps=40, h=1e-3):
 @pytest.mark.parametrize("kinematics", ["rigidRotation", "constantSpeed"])
 def test_free_rolling_force_is_small_and_continuous_in_road_friction(fmu_path, steady_reference, kinematics):
     # Before: Fx = -35, +179, -0.6, 0 N at scales 0.1, 0.2, 0.2025, 0.225 (rigid rotation).
-    k = enumeration_value(fmu_path, "Kinematics", kinematics)
+    k = selector(fmu_path, "contact.kinematics", kinematics)
     V, Fz, pa = 25.0, 3000.0, 2e5
     omega = free_rolling_spin(fmu_path, V, Fz, pa, **{"contact.kinematics": k})
     scales = [0.05, 0.1, 0.15, 0.2, 0.2025, 0.205, 0.21, 0.225, 0.3, 0.6, 1.0]
@@ -55,7 +55,7 @@ def test_free_rolling_force_is_small_and_continuous_in_road_friction(fmu_path, s
 @pytest.mark.parametrize("kinematics", ["rigidRotation", "constantSpeed"])
 def test_low_friction_mu_slip_curve_is_smooth_through_zero_slip(fmu_path, kinematics):
     # Before: +179 N at slip 0 and -55 N at slip 0.002 on scale 0.2 (rigid rotation).
-    k = enumeration_value(fmu_path, "Kinematics", kinematics)
+    k = selector(fmu_path, "contact.kinematics", kinematics)
     V, Fz, pa = 25.0, 3000.0, 2e5
     free = free_rolling_spin(fmu_path, V, Fz, pa, **{"contact.kinematics": k})
     slips = np.linspace(-0.004, 0.004, 17)
@@ -84,7 +84,7 @@ def test_no_ripple_at_held_inputs_and_the_steady_start_is_the_time_mean(fmu_path
 def test_the_friction_bound_holds_after_a_ramped_load_step(fmu_path):
     # Before: mu = 1.271 with mu0 = 1 after Fz ramped from 3000 to 1500 N over 0.2 ms.
     for law in ("linear", "exponential"):
-        with TireFMU(fmu_path, {"friction.law": enumeration_value(fmu_path, "FrictionLaw", law)}) as tire:
+        with TireFMU(fmu_path, {"friction.law": selector(fmu_path, "friction.law", law)}) as tire:
             for _ in range(5):
                 tire.step(1e-3)
             tire.fmu.setRealInputDerivatives([tire.vr("Fz")], [1], [-1500.0 / 2e-4])

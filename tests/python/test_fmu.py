@@ -8,7 +8,7 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from tire_fmu import TireFMU, enumeration_value
+from tire_fmu import TireFMU, selector
 
 
 def output_names(fmu_path):
@@ -72,8 +72,8 @@ def test_stepping_matches_the_physics_core_steady_solver(fmu_path, steady_refere
 
 
 def test_constant_speed_kinematics_and_exponential_law_follow_the_core(fmu_path, steady_reference):
-    values = {"contact.kinematics": enumeration_value(fmu_path, "Kinematics", "constantSpeed"),
-              "friction.law": enumeration_value(fmu_path, "FrictionLaw", "exponential")}
+    values = {"contact.kinematics": selector(fmu_path, "contact.kinematics", "constantSpeed"),
+              "friction.law": selector(fmu_path, "friction.law", "exponential")}
     reference = steady_reference(**values)
     with TireFMU(fmu_path, values) as tire:
         for _ in range(20):

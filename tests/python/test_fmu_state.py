@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from tire_fmu import TireFMU, enumeration_value
+from tire_fmu import TireFMU, selector
 
 OUTPUTS = ["Fx", "mu", "slip", "omegaWheel", "omegaDot", "xC", "adhesionFraction", "frictionPower", "contact.tau[17]"]
 
 
 def integrated(fmu_path, **extra):
-    return {"wheel.mode": enumeration_value(fmu_path, "WheelMode", "integrated"), **extra}
+    return {"wheel.mode": selector(fmu_path, "wheel.mode", "integrated"), **extra}
 
 
 def abs_like_inputs(k, h=1e-3):

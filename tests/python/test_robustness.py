@@ -11,7 +11,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from tire_fmu import TireFMU, enumeration_value
+from tire_fmu import TireFMU, selector
 
 
 def settable(fmu_path):
@@ -33,9 +33,6 @@ def bad_values(v):
     if v.max is not None:
         high = float(v.max)
         cases.append((high + max(abs(high), 1.0), "outside the valid range"))
-    if v.type == "Enumeration":
-        items = [int(i.value) for i in v.declaredType.items]
-        cases = [(min(items) - 1, "outside the valid range"), (max(items) + 1, "outside the valid range")]
     return cases
 
 
@@ -100,7 +97,7 @@ def test_parameters_without_a_geometry_are_refused_at_initialization(fmu_path):
 
 
 def test_a_wheel_off_the_ground_spins_down_under_the_brake_and_lands(fmu_path):
-    integrated = enumeration_value(fmu_path, "WheelMode", "integrated")
+    integrated = selector(fmu_path, "wheel.mode", "integrated")
     with TireFMU(fmu_path, {"wheel.mode": integrated}) as tire:
         spin = tire.get("omegaWheel")
         for _ in range(100):
@@ -120,8 +117,8 @@ EXTREMES = list(itertools.product([-100.0, -20.0, 0.0, 0.5, 100.0], [-1000.0, -5
 
 @pytest.mark.parametrize("mode", ["prescribed", "integrated"])
 def test_extreme_but_valid_operation_stays_finite_and_bounded(fmu_path, mode):
-    wheel = enumeration_value(fmu_path, "WheelMode", mode)
-    laws = [enumeration_value(fmu_path, "FrictionLaw", law) for law in ("linear", "exponential")]
+    wheel = selector(fmu_path, "wheel.mode", mode)
+    laws = [selector(fmu_path, "friction.law", law) for law in ("linear", "exponential")]
     tire = TireFMU(fmu_path, {"wheel.mode": wheel}, name="extremes")
     for k, (speed, spin, load, pressure) in enumerate(EXTREMES):
         law = laws[k % 2]
@@ -151,7 +148,7 @@ def test_extreme_but_valid_operation_stays_finite_and_bounded(fmu_path, mode):
 
 
 def test_a_braked_wheel_at_standstill_holds_for_a_minute(fmu_path):
-    integrated = enumeration_value(fmu_path, "WheelMode", "integrated")
+    integrated = selector(fmu_path, "wheel.mode", "integrated")
     with TireFMU(fmu_path, {"wheel.mode": integrated, "V": 1.0, "omega": 1.0 / 0.267}) as tire:
         # Brake to a lock while rolling out, then stand still on a slope: V = 0, the tread
         # keeps the longitudinal load it carries.

@@ -26,13 +26,9 @@ pub fn print(args: &[String]) -> Result {
                 .real_mut(info.variable)
                 .ok_or_else(|| format!("{name} is an output"))? = number()?;
         } else if let Some(info) = INTEGER_VARIABLES.iter().find(|v| v.name == name) {
-            *settings
-                .integer_mut(info.variable)
-                .ok_or_else(|| format!("{name} is not settable"))? = number()? as i32;
+            settings.set_integer(info.variable, number()? as i32)?;
         } else if let Some(info) = BOOLEAN_VARIABLES.iter().find(|v| v.name == name) {
-            *settings
-                .boolean_mut(info.variable)
-                .ok_or_else(|| format!("{name} is not settable"))? = matches!(value, "1" | "true");
+            *settings.boolean_mut(info.variable) = matches!(value, "1" | "true");
         } else {
             return Err(format!(
                 "{name:?} is not a variable of the model description"
