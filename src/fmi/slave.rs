@@ -614,7 +614,7 @@ impl Slave {
             self.log(
                 Status::Warning,
                 Category::StatusWarning,
-                &format!("{F}: communicationStepSize = {step_s} s is outside [{MIN_TESTED_STEP_S}, {MAX_TESTED_STEP_S}] s, the range the unit is tested for; stepped, but check the results"),
+                &format!("{F}: communicationStepSize = {step_s} s is outside [{MIN_TESTED_STEP_S:e} s, {MAX_TESTED_STEP_S} s], the range the unit is tested for; stepped, but check the results"),
             );
             status = Status::Warning;
         }
