@@ -1,5 +1,7 @@
 //! Friction against sliding speed (Eq. 15 and the exponential law model.md §5 allows).
 
+use super::math;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum FrictionLaw {
     /// μ = μ0 − β·Vs, floored at μmin (Eq. 15).
@@ -51,7 +53,7 @@ impl FrictionParams {
             FrictionLaw::Exponential => {
                 self.kinetic_coefficient
                     + (self.static_coefficient - self.kinetic_coefficient)
-                        * (-u / self.stribeck_speed_m_per_s).exp()
+                        * math::exp(-u / self.stribeck_speed_m_per_s)
             }
         };
         self.road_scale * mu.max(0.0)
@@ -73,7 +75,7 @@ impl FrictionParams {
             }
             FrictionLaw::Exponential => {
                 (self.static_coefficient - self.kinetic_coefficient) / self.stribeck_speed_m_per_s
-                    * (-u / self.stribeck_speed_m_per_s).exp()
+                    * math::exp(-u / self.stribeck_speed_m_per_s)
             }
         };
         (self.road_scale * slope).max(0.0)

@@ -1,6 +1,7 @@
 //! Tire deflection and contact length (Eq. 2–5, 9) and the contact that follows from them.
 
 use super::error::{finite, ContactError};
+use super::math;
 use super::pressure::{PressureProfile, PressureShape};
 
 /// Constants of one tire, SI units.
@@ -110,7 +111,7 @@ impl TireParams {
         let lc_join = self
             .eq3_contact_length_m(join)
             .ok_or_else(|| no_root(join))?;
-        Ok(lc_join * (deflection_m / join).powf(self.light_load_exponent(lc_join)))
+        Ok(lc_join * math::powf(deflection_m / join, self.light_load_exponent(lc_join)))
     }
 
     /// n = dR·lc'/lc at the join, from d(lc²/4)/ddR = −2·B·R0·k·R0 + 2·(R0 − dR).
@@ -236,7 +237,7 @@ pub fn free_rolling_radius(half_length_m: f64, loaded_radius_m: f64) -> f64 {
         // Series of r/atan(r), to avoid 0/0.
         loaded_radius_m * (1.0 + r * r / 3.0)
     } else {
-        half_length_m / r.atan()
+        half_length_m / math::atan(r)
     }
 }
 

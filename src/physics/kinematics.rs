@@ -6,6 +6,7 @@
 //! For the constant-speed brush x = a·ξ and V1 = ω·re.
 
 use super::geometry::Contact;
+use super::math;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Kinematics {
@@ -29,8 +30,8 @@ impl Kinematics {
             }
             Kinematics::RigidRotation => {
                 let h = contact.loaded_radius_m;
-                let phi_a = (a / h).atan();
-                let tan_step = (2.0 * phi_a / count as f64).tan();
+                let phi_a = math::atan(a / h);
+                let tan_step = math::tan(2.0 * phi_a / count as f64);
                 let mut tan_phi = a / h;
                 for x in nodes.iter_mut() {
                     *x = h * tan_phi;
@@ -61,7 +62,7 @@ impl Kinematics {
         match self {
             Kinematics::RigidRotation => {
                 let h = contact.loaded_radius_m;
-                h * (xi * (a / h).atan()).tan()
+                h * math::tan(xi * math::atan(a / h))
             }
             Kinematics::ConstantSpeed => a * xi,
         }
@@ -73,7 +74,7 @@ impl Kinematics {
         match self {
             Kinematics::RigidRotation => {
                 let h = contact.loaded_radius_m;
-                (x_m / h).atan() / (a / h).atan()
+                math::atan(x_m / h) / math::atan(a / h)
             }
             Kinematics::ConstantSpeed => x_m / a,
         }

@@ -10,6 +10,7 @@ pub mod error;
 pub mod friction;
 pub mod geometry;
 pub mod kinematics;
+pub mod math;
 pub mod model;
 pub mod pressure;
 pub mod steady;

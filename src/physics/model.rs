@@ -4,6 +4,7 @@ use super::error::{finite, ContactError};
 use super::friction::FrictionParams;
 use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
+use super::math;
 use super::pressure::PressureShape;
 use super::tread::{Integrals, Sweep, TreadElement, TreadLaw, TreadState};
 use super::wheel::{self, WheelMode, WheelParams};
@@ -52,7 +53,8 @@ impl LowSpeedDamping {
         if self.time_s <= 0.0 || v >= self.fade_speed_m_per_s {
             0.0
         } else {
-            0.5 * self.time_s * (1.0 + (std::f64::consts::PI * v / self.fade_speed_m_per_s).cos())
+            0.5 * self.time_s
+                * (1.0 + math::cos(std::f64::consts::PI * v / self.fade_speed_m_per_s))
         }
     }
 }

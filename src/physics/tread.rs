@@ -7,6 +7,7 @@
 use super::friction::{FrictionLaw, FrictionParams};
 use super::geometry::Contact;
 use super::kinematics::Kinematics;
+use super::math;
 
 /// One element's state.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -50,7 +51,7 @@ impl<'a> TreadLaw<'a> {
             let relaxation_s =
                 self.friction.decay_slope_s_per_m(at) * pressure_pa / self.stiffness_n_per_m3;
             if relaxation_s > 0.0 {
-                drag + (start - drag) * (-dt / relaxation_s).exp()
+                drag + (start - drag) * math::exp(-dt / relaxation_s)
             } else {
                 drag
             }

@@ -11,6 +11,7 @@ const MODEL_IDENTIFIER: &str = "BrakeContact";
 /// Builds and packages; returns the path of target/fmu/BrakeContact.fmu.
 pub fn package() -> Result<PathBuf> {
     let (library, out_dir) = build()?;
+    let windows_library = build_windows(&library)?;
     let description = out_dir.join("modelDescription.xml");
     let target = root().join("target").join("fmu");
     std::fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
@@ -21,7 +22,13 @@ pub fn package() -> Result<PathBuf> {
         std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
     }
     crate::fit::write_presets(&resources)?;
-    write_zip(&partial, &description, &library, &resources)?;
+    write_zip(
+        &partial,
+        &description,
+        &library,
+        &windows_library,
+        &resources,
+    )?;
     std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     eprintln!("xtask: packaged {}", fmu.display());
     Ok(fmu)
@@ -43,6 +50,101 @@ pub fn panic_probe_library() -> Result<PathBuf> {
         .join(HOST_TRIPLE)
         .join("release")
         .join("libbrake_contact.so"))
+}
+
+/// The Windows target: the GNU ABI, linked by zig like the Linux build.
+pub const WINDOWS_TRIPLE: &str = "x86_64-pc-windows-gnu";
+
+/// Adds the Rust standard library for a target when rustup does not have it yet.
+fn ensure_rust_target(triple: &str) -> Result {
+    let installed = std::process::Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .map_err(|e| format!("cannot run rustup: {e}"))?;
+    if String::from_utf8_lossy(&installed.stdout)
+        .lines()
+        .any(|l| l.trim() == triple)
+    {
+        return Ok(());
+    }
+    crate::run(std::process::Command::new("rustup").args(["target", "add", triple]))
+}
+
+/// The symbols a library exports (`nm -D --defined-only`).
+fn exported_symbols(library: &Path) -> Result<Vec<String>> {
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(library)
+        .output()
+        .map_err(|e| format!("cannot run nm: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("nm {} failed", library.display()));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
+        .collect())
+}
+
+/// binaries/win64: the same crate for x86_64-pc-windows-gnu with cargo-zigbuild; returns the
+/// DLL's path. zig's linker does not take rustc's export list for this target, so the DLL gets
+/// a module-definition file naming what the Linux library exports, the 34 fmi2 functions.
+fn build_windows(linux_library: &Path) -> Result<PathBuf> {
+    ensure_rust_target(WINDOWS_TRIPLE)?;
+    let (tool, venv_bin) = zigbuild()?;
+    let exports = exported_symbols(linux_library)?;
+    let def = root()
+        .join("target")
+        .join(format!("{MODEL_IDENTIFIER}.def"));
+    let text = format!(
+        "LIBRARY {MODEL_IDENTIFIER}\nEXPORTS\n{}\n",
+        exports
+            .iter()
+            .map(|e| format!("    {e}"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    std::fs::write(&def, text).map_err(|e| format!("{}: {e}", def.display()))?;
+    let status = std::process::Command::new(tool)
+        .current_dir(root())
+        .env("PATH", path_with(&venv_bin)?)
+        .env(
+            "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS",
+            format!("-C link-arg={}", def.display()),
+        )
+        .args([
+            "zigbuild",
+            "--release",
+            "--lib",
+            "--package",
+            "brake-contact",
+            "--target",
+            WINDOWS_TRIPLE,
+        ])
+        .status()
+        .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
+    if !status.success() {
+        return Err(format!(
+            "cargo zigbuild of the FMU library for {WINDOWS_TRIPLE} failed"
+        ));
+    }
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"));
+    Ok(target_dir
+        .join(WINDOWS_TRIPLE)
+        .join("release")
+        .join("brake_contact.dll"))
+}
+
+/// PATH with `first` in front (zig comes from the venv).
+fn path_with(first: &Path) -> Result<std::ffi::OsString> {
+    std::env::join_paths(
+        std::iter::once(first.to_path_buf()).chain(std::env::split_paths(
+            &std::env::var_os("PATH").unwrap_or_default(),
+        )),
+    )
+    .map_err(|e| e.to_string())
 }
 
 /// The glibc the packaged library is linked against: old enough for RHEL 7 and Ubuntu 14.04
@@ -83,13 +185,9 @@ fn zigbuild() -> Result<(PathBuf, PathBuf)> {
 /// completed.
 fn zigbuild_command() -> Result<std::process::Command> {
     let (tool, venv_bin) = zigbuild()?;
-    let path = std::env::join_paths(std::iter::once(venv_bin).chain(std::env::split_paths(
-        &std::env::var_os("PATH").unwrap_or_default(),
-    )))
-    .map_err(|e| e.to_string())?;
     let mut cmd = std::process::Command::new(tool);
     cmd.current_dir(root())
-        .env("PATH", path)
+        .env("PATH", path_with(&venv_bin)?)
         .args([
             "zigbuild",
             "--release",
@@ -145,7 +243,13 @@ fn build() -> Result<(PathBuf, PathBuf)> {
     ))
 }
 
-fn write_zip(path: &Path, description: &Path, library: &Path, resources: &Path) -> Result {
+fn write_zip(
+    path: &Path,
+    description: &Path,
+    library: &Path,
+    windows_library: &Path,
+    resources: &Path,
+) -> Result {
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
@@ -157,6 +261,10 @@ fn write_zip(path: &Path, description: &Path, library: &Path, resources: &Path) 
     };
     add("modelDescription.xml", description)?;
     add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library)?;
+    add(
+        &format!("binaries/win64/{MODEL_IDENTIFIER}.dll"),
+        windows_library,
+    )?;
     if resources.is_dir() {
         let mut entries: Vec<_> = std::fs::read_dir(resources)
             .map_err(|e| e.to_string())?
