@@ -184,7 +184,7 @@
       <Real unit="m/s" displayUnit="km/h" min="-300" max="300" start="40"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="omega" valueReference="23" causality="input" variability="continuous" description="Wheel spin, &gt; 0 rolling forward (integrated mode: initial spin)">
+    <ScalarVariable name="omega" valueReference="23" causality="input" variability="continuous" description="Wheel spin, &gt; 0 rolling forward (integrated mode: the initial spin if set during initialization, else free rolling)">
       <Real unit="rad/s" displayUnit="rpm" min="-5000" max="5000" start="130.96271773057268"/>
     </ScalarVariable>
     <!-- 27 -->
@@ -200,7 +200,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="slip" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Practical slip (V - omega*re)/max(|V|, |omega*re|)">
+    <ScalarVariable name="slip" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Brake slip (V - omega*re)/max(|V|, |omega*re|): positive when braking (the opposite sign of ISO 8855 kappa)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 31 -->
@@ -212,7 +212,7 @@
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="omegaDot" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Wheel spin acceleration (-Fx*h - Tb*sgn(omega))/J">
+    <ScalarVariable name="omegaDot" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Wheel spin acceleration (-Fx*h + Td - Tb*sgn(omega))/J">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 34 -->

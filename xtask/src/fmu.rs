@@ -22,12 +22,23 @@ pub fn package() -> Result<PathBuf> {
         std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
     }
     crate::fit::write_presets(&resources)?;
+    let index = target.join("index.html");
+    let xml = std::fs::read_to_string(&description)
+        .map_err(|e| format!("{}: {e}", description.display()))?;
+    std::fs::write(&index, crate::docs::index_html(&xml)?)
+        .map_err(|e| format!("{}: {e}", index.display()))?;
+    let icon = target.join("model.png");
+    crate::docs::model_png(&icon)?;
     write_zip(
         &partial,
-        &description,
-        &library,
-        &windows_library,
-        &resources,
+        &Archive {
+            description: &description,
+            library: &library,
+            windows_library: &windows_library,
+            resources: &resources,
+            index: &index,
+            icon: &icon,
+        },
     )?;
     std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     eprintln!("xtask: packaged {}", fmu.display());
@@ -243,13 +254,25 @@ fn build() -> Result<(PathBuf, PathBuf)> {
     ))
 }
 
-fn write_zip(
-    path: &Path,
-    description: &Path,
-    library: &Path,
-    windows_library: &Path,
-    resources: &Path,
-) -> Result {
+/// What goes into the archive, each from its file.
+struct Archive<'a> {
+    description: &'a Path,
+    library: &'a Path,
+    windows_library: &'a Path,
+    resources: &'a Path,
+    index: &'a Path,
+    icon: &'a Path,
+}
+
+fn write_zip(path: &Path, archive: &Archive) -> Result {
+    let Archive {
+        description,
+        library,
+        windows_library,
+        resources,
+        index,
+        icon,
+    } = *archive;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
@@ -260,6 +283,8 @@ fn write_zip(
         zip.write_all(&bytes).map_err(|e| e.to_string())
     };
     add("modelDescription.xml", description)?;
+    add("model.png", icon)?;
+    add("documentation/index.html", index)?;
     add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library)?;
     add(
         &format!("binaries/win64/{MODEL_IDENTIFIER}.dll"),

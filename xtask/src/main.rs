@@ -1,5 +1,6 @@
 //! `cargo xtask <task>`: the project's automation, in Rust (matklad's cargo-xtask style).
 
+mod docs;
 mod fit;
 mod fmu;
 mod python;
