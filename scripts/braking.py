@@ -5,7 +5,7 @@ Python drives the FMU through fmpy, together with the quarter car and the ABS co
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -94,7 +94,6 @@ class StopResult:
     stop_time_s: float
     dumps: int
     cutoff_speed_m_s: float
-    extra: dict = field(default_factory=dict)
 
     @property
     def mean_decel_m_s2(self):
@@ -137,7 +136,8 @@ class StopResult:
 
 
 def simulate_stop(fmu_path, road_values, mode="abs", step_s=1e-3, wheel="integrated", peak: PeakSlip | None = None,
-                  start_speed=START_SPEED_M_S, end_speed=0.0, t_max=60.0, label=None, controller=None, constant_torque=0.0):
+                  start_speed=START_SPEED_M_S, end_speed=0.0, t_max=60.0, label=None, controller=None, constant_torque=0.0,
+                  car=None, brake=None, tire=None, road_scale_at=None):
     """One straight-line stop from `start_speed`.
 
     mode:  "abs" (rule-based ABS), "locked" (full torque, no ABS), "constant" (the brake
@@ -145,19 +145,33 @@ def simulate_stop(fmu_path, road_values, mode="abs", step_s=1e-3, wheel="integra
            slip of peak steady friction, needs `peak`).
     wheel: "integrated" (the FMU integrates ω) or "exchanged" (ω integrated here with explicit
            Euler and exchanged every step, the FMU in prescribed mode).
+    car, brake: a QuarterCar (its speed is set to `start_speed`) and BrakeHydraulics to use.
+    tire:  a TireFMU to reuse (fmi2Reset and new start values) instead of a new instance.
+    road_scale_at: distance [m] -> friction.scale, for a road whose friction changes (μ-jump).
     """
-    car = QuarterCar(speed_m_s=start_speed)
-    brake = BrakeHydraulics()
+    car = car or QuarterCar()
+    car.speed_m_s = start_speed
+    brake = brake or BrakeHydraulics()
     controller = controller or AbsController()
     prescribed = selector(fmu_path, "wheel.mode", "prescribed")
     integrated = selector(fmu_path, "wheel.mode", "integrated")
     wheel_mode = integrated if (wheel == "integrated" and mode != "ideal") else prescribed
-    probe = TireFMU(fmu_path, {**road_values, "Fz": car.vertical_load_n, "V": start_speed, "omega": 0.0}, name="probe")
-    re0 = probe.get("re")
-    probe.close()
+    probe_values = {**road_values, "Fz": car.vertical_load_n, "V": start_speed, "omega": 0.0}
+    reuse = tire is not None
+    if reuse:
+        tire.restart(probe_values)
+        re0 = tire.get("re")
+    else:
+        probe = TireFMU(fmu_path, probe_values, name="probe")
+        re0 = probe.get("re")
+        probe.close()
     omega = start_speed / re0
-    tire = TireFMU(fmu_path, {**road_values, "wheel.mode": wheel_mode, "Fz": car.vertical_load_n, "V": start_speed,
-                              "omega": omega, "Tb": 0.0, "init.steady": True}, name=label or mode)
+    start_values = {**road_values, "wheel.mode": wheel_mode, "Fz": car.vertical_load_n, "V": start_speed,
+                    "omega": omega, "Tb": 0.0, "init.steady": True}
+    if reuse:
+        tire.restart(start_values)
+    else:
+        tire = TireFMU(fmu_path, start_values, name=label or mode)
     inertia = tire.get("wheel.J")
     t = 0.0
     rows = []
@@ -165,6 +179,8 @@ def simulate_stop(fmu_path, road_values, mode="abs", step_s=1e-3, wheel="integra
     while car.speed_m_s > end_speed and t < t_max:
         v = car.speed_m_s
         inputs = {"Fz": car.vertical_load_n, "V": v, "Tb": torque}
+        if road_scale_at is not None:
+            inputs["friction.scale"] = road_scale_at(car.distance_m)
         if mode == "ideal":
             inputs["omega"] = (1.0 - peak.at(v)) * v / tire.get("re")
         elif wheel == "exchanged":
@@ -185,7 +201,8 @@ def simulate_stop(fmu_path, road_values, mode="abs", step_s=1e-3, wheel="integra
             pressure = controller.max_pressure_bar
         torque = brake.advance(pressure, step_s)
         rows.append((t, car.speed_m_s, spin * re, torque, slip, mu, inputs["Fz"]))
-    tire.close()
+    if not reuse:
+        tire.close()
     data = np.array(rows)
     return StopResult(label or mode, *data.T, distance_m=car.distance_m, stop_time_s=t,
                       dumps=controller.dumps if mode == "abs" else 0, cutoff_speed_m_s=controller.cutoff_speed_m_s)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import ctypes
 import functools
+import time
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
@@ -63,6 +64,8 @@ class TireFMU:
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         self.time = start_time
+        # Time spent inside the FMU's set/get/step calls [s], for profiling a caller.
+        self.fmu_seconds = 0.0
 
     def restart(self, start_values=None):
         """fmi2Reset, new start values, initialization: a fresh experiment on this instance."""
@@ -90,16 +93,24 @@ class TireFMU:
 
     def set_inputs(self, **inputs):
         names = list(inputs)
-        self.fmu.setReal([self.vr(n) for n in names], [float(inputs[n]) for n in names])
+        refs, values = [self.vr(n) for n in names], [float(inputs[n]) for n in names]
+        t0 = time.perf_counter()
+        self.fmu.setReal(refs, values)
+        self.fmu_seconds += time.perf_counter() - t0
 
     def get(self, *names):
-        values = self.fmu.getReal([self.vr(n) for n in names])
+        refs = [self.vr(n) for n in names]
+        t0 = time.perf_counter()
+        values = self.fmu.getReal(refs)
+        self.fmu_seconds += time.perf_counter() - t0
         return values[0] if len(names) == 1 else values
 
     def step(self, h):
         """One fmi2DoStep; returns its status (0 ok, 1 warning; fmpy raises on errors)."""
         # The raw call: FMU2Slave.doStep drops the status that fmpy checked.
+        t0 = time.perf_counter()
         status = self.fmu.fmi2DoStep(self.fmu.component, self.time, h, 1)
+        self.fmu_seconds += time.perf_counter() - t0
         self.time += h
         return status
 

@@ -17,6 +17,8 @@ tasks:
   demo [--quick]   build the FMU, set up .venv, run the ABS demo into out/
   test             build the FMU, run cargo test and the pytest suite (what CI runs)
   bench            criterion benchmarks of the physics and of the C ABI
+  sweep SPEC [--out DIR] [--scheduler ADDRESS] [--workers N]
+                   a parameter sweep of braking stops on Dask (scripts/sweep.py; sweeps/*.toml)
   steady [k=v ..]  print the steady solution for the Table 6 inputs as JSON
   fit <csv> --R0 m [--po Pa] [--name N] [--out DIR] [--json]
                    tire constants from footprint measurements (.ssv + name = value)
@@ -32,6 +34,7 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("bench") => bench(),
         Some("steady") => steady::print(&args[1..]),
+        Some("sweep") => sweep(&args[1..]),
         Some("fit") => fit::command(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
@@ -120,6 +123,21 @@ fn memcheck(fmu: &Path) -> Result {
         .args(["1000", "--no-rss-check"])
         .env("BRAKE_CONTACT_FMU", fmu))
     .map_err(|e| format!("{e} (valgrind memcheck; install valgrind if it is missing)"))
+}
+
+/// scripts/sweep.py in the project's Python, on the freshly packaged FMU.
+fn sweep(args: &[String]) -> Result {
+    if args.is_empty() {
+        return Err(USAGE.to_string());
+    }
+    let fmu = fmu::package()?;
+    let python = python::venv()?;
+    run(Command::new(python)
+        .current_dir(root())
+        .arg("scripts/sweep.py")
+        .args(args)
+        .arg("--fmu")
+        .arg(&fmu))
 }
 
 fn bench() -> Result {
