@@ -226,6 +226,20 @@ fn the_logger_gets_percent_signs_intact_and_a_category() {
     assert_eq!(lines.len(), 1);
     assert_eq!(lines[0].0, ERROR);
     assert_eq!(lines[0].1, "logStatusError");
+    // A message with format directives in it arrives as written: the logger gets "%s".
+    let directives = CString::new("cat%s%n%d%%").unwrap();
+    unsafe {
+        assert_eq!(
+            (api.fmi2SetDebugLogging)(i.c, 1, 1, &directives.as_ptr()),
+            ERROR
+        );
+    }
+    let text = i.log.text();
+    assert!(text.contains("\"cat%s%n%d%%\""), "{text}");
+    // And every line carries the instance name, percent signs intact.
+    let names = i.log.names.lock().unwrap().clone();
+    assert!(names.len() >= 2);
+    assert!(names.iter().all(|n| n == "log %s %n %d"), "{names:?}");
     // Debug categories follow fmi2SetDebugLogging.
     drop(lines);
     i.log.clear();

@@ -17,7 +17,6 @@ use super::snapshot::{self, Snapshot};
 use super::state::allowed;
 use super::status::{Category, Failure, FmiResult, Status};
 use super::types::*;
-use super::uri::resource_path;
 
 /// The importer's logger, called as `logger(env, name, status, category, "%s", message)`.
 struct CallbackSink {
@@ -180,18 +179,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    let _ = fmu_resource_location;
     let made = catch_unwind(AssertUnwindSafe(|| -> Option<Box<Slave>> {
         // SAFETY: NULL or a valid struct, by the API contract; it is copied.
         let callbacks = unsafe { functions.as_ref() }.copied()?;
         let logger = callbacks.logger?;
         // SAFETY: strings valid during the call; each is copied.
-        let (name, guid, location) = unsafe {
-            (
-                text(instance_name),
-                text(fmu_guid),
-                text(fmu_resource_location),
-            )
-        };
+        // fmuResourceLocation is not read: the unit needs no files (the presets in resources/
+        // are for the master to load).
+        let (name, guid) = unsafe { (text(instance_name), text(fmu_guid)) };
         let sink = CallbackSink {
             logger,
             environment: callbacks.component_environment,
@@ -206,10 +202,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             );
             None
         };
-        let name = match name {
-            Some(n) if !n.is_empty() => n,
-            _ => return refuse("instanceName is NULL or empty".into()),
-        };
+        if name.as_deref().is_none_or(str::is_empty) {
+            return refuse("instanceName is NULL or empty".into());
+        }
         if fmu_type != FMI2_COSIMULATION {
             return refuse(format!(
                 "fmuType {fmu_type} requested; {MODEL_IDENTIFIER} is a co-simulation FMU only"
@@ -223,23 +218,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ))
             }
         }
-        let resources = match location.as_deref().map(resource_path) {
-            Some(Ok(path)) => Some(path),
-            Some(Err(why)) => {
-                sink.emit(
-                    Status::Warning,
-                    Category::StatusWarning,
-                    &format!("fmi2Instantiate: resource location ignored: {why}"),
-                );
-                None
-            }
-            None => None,
-        };
         Some(Box::new(Slave::new(
-            name,
             Box::new(sink),
             logging_on != FMI2_FALSE,
-            resources,
         )))
     }));
     match made {

@@ -1,8 +1,6 @@
 //! One FMU instance in safe Rust: the state machine, the variables and the stepping.
 //! The FFI layer checks the call against [`super::state::allowed`] before it gets here.
 
-use std::path::PathBuf;
-
 use super::description::{
     boolean_variable, integer_variable, real_variable, selectors, Causality, RealVariable,
     Variability, VariableInfo, LOG_CATEGORIES, REAL_VARIABLES,
@@ -134,10 +132,8 @@ impl Outputs {
 }
 
 pub struct Slave {
-    instance_name: String,
     sink: Box<dyn LogSink>,
     filter: LogFilter,
-    resource_dir: Option<PathBuf>,
     /// Everything that makes up the instance's evolution: what an FMU state saves.
     core: Snapshot,
     /// Outputs of the current communication point, computed when first asked for.
@@ -159,20 +155,13 @@ pub const MAX_TESTED_STEP_S: f64 = 1.0;
 const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Slave {
-    pub fn new(
-        instance_name: String,
-        sink: Box<dyn LogSink>,
-        logging_on: bool,
-        resource_dir: Option<PathBuf>,
-    ) -> Slave {
+    pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Slave {
         Slave {
-            instance_name,
             sink,
             filter: LogFilter {
                 debug_logging: logging_on,
                 enabled: [true; 5],
             },
-            resource_dir,
             core: Snapshot::at_start(),
             outputs: None,
             rollback: None,
@@ -181,14 +170,6 @@ impl Slave {
 
     pub fn state(&self) -> MachineState {
         self.core.state
-    }
-
-    pub fn instance_name(&self) -> &str {
-        &self.instance_name
-    }
-
-    pub fn resource_dir(&self) -> Option<&PathBuf> {
-        self.resource_dir.as_ref()
     }
 
     pub fn log(&self, status: Status, category: Category, message: &str) {

@@ -27,6 +27,8 @@ pub struct CallbackFunctions {
 #[derive(Default)]
 pub struct Log {
     pub lines: Mutex<Vec<(c_int, String, String)>>,
+    /// The instance name each line came with.
+    pub names: Mutex<Vec<String>>,
 }
 
 impl Log {
@@ -47,7 +49,7 @@ impl Log {
 /// registers on x86-64, so a non-variadic receiver reads the variadic call correctly.
 unsafe extern "C" fn record(
     env: *mut c_void,
-    _name: *const c_char,
+    name: *const c_char,
     status: c_int,
     category: *const c_char,
     format: *const c_char,
@@ -69,6 +71,14 @@ unsafe extern "C" fn record(
     let message = unsafe { CStr::from_ptr(message) }
         .to_string_lossy()
         .into_owned();
+    let name = if name.is_null() {
+        "<NULL>".to_string()
+    } else {
+        unsafe { CStr::from_ptr(name) }
+            .to_string_lossy()
+            .into_owned()
+    };
+    log.names.lock().unwrap().push(name);
     log.lines.lock().unwrap().push((status, category, message));
 }
 

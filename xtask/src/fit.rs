@@ -472,10 +472,41 @@ pub fn write_parameter_files(fit: &Fit, dir: &Path, name: &str) -> Result<[PathB
         partials.iter().for_each(|p| drop(std::fs::remove_file(p)));
         return Err(format!("{}: {e}", dir.display()));
     }
-    for (p, t) in partials.iter().zip(&targets) {
-        std::fs::rename(p, t).map_err(|e| format!("{}: {e}", t.display()))?;
+    // Both or neither: files already there are set aside first, and put back if a rename fails.
+    let backups: Vec<PathBuf> = targets
+        .iter()
+        .map(|t| PathBuf::from(format!("{}.previous", t.display())))
+        .collect();
+    let mut set_aside = Vec::new();
+    let mut renamed = Vec::new();
+    let mut outcome = Ok(());
+    for ((p, t), b) in partials.iter().zip(&targets).zip(&backups) {
+        let step = (|| {
+            if t.is_file() {
+                std::fs::rename(t, b)?;
+                set_aside.push((t, b));
+            }
+            std::fs::rename(p, t)?;
+            renamed.push(t);
+            Ok::<(), std::io::Error>(())
+        })();
+        if let Err(e) = step {
+            outcome = Err(format!("{}: {e}; nothing was written", t.display()));
+            break;
+        }
     }
-    Ok(targets)
+    if outcome.is_err() {
+        renamed.iter().for_each(|t| drop(std::fs::remove_file(t)));
+        set_aside
+            .iter()
+            .for_each(|(t, b)| drop(std::fs::rename(b, t)));
+        partials.iter().for_each(|p| drop(std::fs::remove_file(p)));
+    } else {
+        set_aside
+            .iter()
+            .for_each(|(_, b)| drop(std::fs::remove_file(b)));
+    }
+    outcome.map(|()| targets)
 }
 
 /// Fits every preset of `data/presets.csv` and writes its files into `dir` (for the FMU's
@@ -782,5 +813,37 @@ mod tests {
         );
         assert!(list.lines().any(|l| l.starts_with("tire.B = ")));
         std::fs::remove_dir_all(dir).ok();
+    }
+
+    #[test]
+    fn parameter_files_are_written_both_or_neither() {
+        let fit = fit(&data("table3_155R13.csv"), 0.292, 0.0).unwrap();
+        let dir = std::env::temp_dir().join(format!("fit-both-or-neither-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        // An older .ssv is there, and the .txt cannot be written: its name is a folder in use.
+        std::fs::write(dir.join("t.ssv"), "older").unwrap();
+        std::fs::create_dir_all(dir.join("t.txt").join("occupied")).unwrap();
+        let e = write_parameter_files(&fit, &dir, "t").unwrap_err();
+        assert!(e.contains("nothing was written"), "{e}");
+        assert_eq!(std::fs::read_to_string(dir.join("t.ssv")).unwrap(), "older");
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        assert!(
+            left.iter().all(|n| n == "t.ssv" || n == "t.txt"),
+            "{left:?}"
+        );
+        // With the way clear, both are written.
+        std::fs::remove_dir_all(dir.join("t.txt")).unwrap();
+        write_parameter_files(&fit, &dir, "t").unwrap();
+        assert!(std::fs::read_to_string(dir.join("t.ssv"))
+            .unwrap()
+            .contains("tire.C1"));
+        assert!(std::fs::read_to_string(dir.join("t.txt"))
+            .unwrap()
+            .contains("tire.C1"));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
