@@ -47,6 +47,20 @@ impl Log {
 
 /// Receives logger(env, name, status, category, "%s", message): the six arguments sit in
 /// registers on x86-64, so a non-variadic receiver reads the variadic call correctly.
+/// A C string as text, "<NULL>" for NULL.
+///
+/// # Safety
+/// `ptr` is NULL or NUL-terminated.
+unsafe fn c_text(ptr: *const c_char) -> String {
+    if ptr.is_null() {
+        "<NULL>".to_string()
+    } else {
+        unsafe { CStr::from_ptr(ptr) }
+            .to_string_lossy()
+            .into_owned()
+    }
+}
+
 unsafe extern "C" fn record(
     env: *mut c_void,
     name: *const c_char,
@@ -61,23 +75,11 @@ unsafe extern "C" fn record(
         fmt, "%s",
         "the logger must always be called with the \"%s\" format"
     );
-    let category = if category.is_null() {
-        "<NULL>".to_string()
-    } else {
-        unsafe { CStr::from_ptr(category) }
-            .to_string_lossy()
-            .into_owned()
-    };
+    let category = unsafe { c_text(category) };
     let message = unsafe { CStr::from_ptr(message) }
         .to_string_lossy()
         .into_owned();
-    let name = if name.is_null() {
-        "<NULL>".to_string()
-    } else {
-        unsafe { CStr::from_ptr(name) }
-            .to_string_lossy()
-            .into_owned()
-    };
+    let name = unsafe { c_text(name) };
     log.names.lock().unwrap().push(name);
     log.lines.lock().unwrap().push((status, category, message));
 }
