@@ -658,3 +658,19 @@ mod properties {
         }
     }
 }
+
+#[test]
+fn a_denormal_spin_starts_as_a_locked_wheel_not_as_nan() {
+    // Found by the fuzzer (state_payload): ω = 2e-322 made the steady march's slot time
+    // infinite, and its 0·∞ a NaN force.
+    let (p, base) = table6();
+    let inputs = Inputs {
+        speed_m_per_s: 0.0,
+        wheel_speed_rad_per_s: 2.17e-322,
+        ..base
+    };
+    let m = ContactModel::new(p, &inputs, Start::Steady).unwrap();
+    let r = m.report();
+    assert!(r.longitudinal_force_n.is_finite() && r.wheel_acceleration_rad_per_s2.is_finite());
+    assert_eq!(r.longitudinal_force_n, 0.0);
+}

@@ -8,7 +8,7 @@
 //! - `ffi`: the exported C functions, the only unsafe code.
 
 pub mod description;
-mod ffi;
+pub mod ffi;
 pub mod settings;
 pub mod slave;
 pub mod snapshot;

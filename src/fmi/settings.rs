@@ -1,7 +1,7 @@
 //! The values of parameters and inputs, mapped onto the physics types.
 
 use super::description::{
-    selectors, BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES,
+    selectors, BooleanVariable, Causality, IntegerVariable, RealVariable, BOOLEAN_VARIABLES,
     INTEGER_VARIABLES, REAL_VARIABLES,
 };
 use crate::physics::{
@@ -185,6 +185,39 @@ impl Settings {
         match v {
             BooleanVariable::InitSteady => &mut self.steady_start,
         }
+    }
+
+    /// Every parameter and input within its declared range and finite, every selector one of
+    /// its values, and the cross-variable rules: what a setter would have accepted. Settings
+    /// that arrive another way (a deserialized FMU state) pass this before they are used.
+    pub fn check_all(&self) -> Result<(), String> {
+        let mut copy = *self;
+        for info in REAL_VARIABLES {
+            if let Some(value) = copy.real_mut(info.variable).map(|v| *v) {
+                // An input may have ramped past its range through its derivative: finite is
+                // what the physics needs of it (it checks the rest).
+                let ranged = info.causality != Causality::Input;
+                if !value.is_finite() || (ranged && !info.in_range(value)) {
+                    return Err(format!(
+                        "{} = {value} is outside {} {}",
+                        info.name,
+                        info.range_text(),
+                        info.unit
+                    ));
+                }
+            }
+        }
+        for info in INTEGER_VARIABLES {
+            let value = self.integer(info.variable);
+            if !info.in_range(value as f64) {
+                return Err(format!(
+                    "{} = {value} is outside {}",
+                    info.name,
+                    info.range_text()
+                ));
+            }
+        }
+        self.check_combinations()
     }
 
     /// Cross-variable rules that a single min/max cannot express.

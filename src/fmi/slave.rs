@@ -150,6 +150,10 @@ pub const PANIC_PROBE_VALUE_REFERENCE: u32 = 0xDEAD;
 /// The communication steps the unit is tested for [s]; others are stepped with a warning.
 pub const MIN_TESTED_STEP_S: f64 = 1e-6;
 pub const MAX_TESTED_STEP_S: f64 = 1.0;
+/// The longest step taken at all [s]: the unit steps its tread through the whole interval (at
+/// 300 m/s, the declared top speed, 10 s are over a million substeps), and a step of 1e300 s
+/// would never end.
+pub const MAX_STEP_S: f64 = 10.0;
 
 /// Relative tolerance on the communication point, for masters that compute it as t0 + n·h.
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -530,9 +534,9 @@ impl Slave {
     pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> FmiResult {
         const F: &str = "fmi2DoStep";
         let positive = step_s > 0.0 && step_s.is_finite();
-        if !positive {
+        if !positive || step_s > MAX_STEP_S {
             return Err(Failure::error(format!(
-                "{F}: communicationStepSize = {step_s} must be > 0 and finite"
+                "{F}: communicationStepSize = {step_s} s refused: it must be > 0 and at most {MAX_STEP_S} s (the tread is stepped through the whole interval); nothing was changed"
             )));
         }
         let tolerance = TIME_TOLERANCE * self.core.time_s.abs().max(1.0) + 1e-6 * step_s;

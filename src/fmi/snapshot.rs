@@ -88,12 +88,17 @@ pub fn serialize(snapshot: &Snapshot) -> Vec<u8> {
         model: snapshot.model.as_ref().map(ContactModel::state),
     };
     let payload = postcard::to_allocvec(&wire).expect("plain data always encodes");
+    frame(&payload)
+}
+
+/// A payload in the serialized layout: header, the payload, the CRC-32 (see the module doc).
+pub fn frame(payload: &[u8]) -> Vec<u8> {
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len() + 4);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(GUID.as_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(&payload);
+    out.extend_from_slice(payload);
     let crc = crc32fast::hash(&out);
     out.extend_from_slice(&crc.to_le_bytes());
     out
@@ -143,6 +148,26 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         .map_err(|e| format!("undecodable payload: {e}"))?;
     let state = MachineState::from_bit(wire.state)
         .ok_or_else(|| format!("unknown machine state {}", wire.state))?;
+    wire.settings
+        .check_all()
+        .map_err(|e| format!("inconsistent settings: {e}"))?;
+    let finite = |x: f64| x.is_finite();
+    let rates = wire.input_rates;
+    let rate_values = [
+        rates.load_n,
+        rates.inflation_pa,
+        rates.speed_m_per_s,
+        rates.wheel_speed_rad_per_s,
+        rates.brake_torque_nm,
+        rates.drive_torque_nm,
+        rates.road_scale,
+    ];
+    if !finite(wire.time_s)
+        || !wire.stop_time_s.is_none_or(finite)
+        || !rate_values.into_iter().all(finite)
+    {
+        return Err("inconsistent state: a time or an input derivative is not finite".into());
+    }
     let model = wire
         .model
         .map(ContactModel::from_state)

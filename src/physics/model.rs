@@ -6,7 +6,7 @@ use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::math;
 use super::pressure::PressureShape;
-use super::tread::{Integrals, Sweep, TreadElement, TreadLaw, TreadState};
+use super::tread::{Sweep, TreadElement, TreadLaw, TreadState};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
@@ -459,6 +459,7 @@ impl ContactModel {
         for e in &state.elements {
             finite("tread deformation", e.deformation_m)?;
             finite("tread sliding speed", e.sliding_speed_m_per_s)?;
+            finite("tread damping stress", e.damping_stress_pa)?;
             if ![-1.0, 0.0, 1.0].contains(&e.slide_direction) || e.sliding_speed_m_per_s < 0.0 {
                 return Err(ContactError::OutOfRange {
                     quantity: "tread element",
@@ -600,10 +601,9 @@ impl ContactModel {
             let on_road = p.on_road(&inputs);
             let law = on_road.tread_law();
             let substep;
-            let integrals = if !contact.is_loaded() {
+            if !contact.is_loaded() {
                 self.tread.unload();
                 substep = remaining.min(max_substep);
-                Integrals::default()
             } else if slots_per_s * self.tread.len() as f64 * MIN_TRANSIT_S > 1.0 {
                 // The tread crosses the contact within MIN_TRANSIT_S: it is steady already.
                 substep = remaining.min(max_substep);
@@ -615,7 +615,6 @@ impl ContactModel {
                     slots_per_s,
                     max_substep,
                 );
-                self.tread.integrals(&contact, law.stiffness_n_per_m3)
             } else {
                 let to_boundary = if slots_per_s > 0.0 {
                     (1.0 - self.tread.phase()) / slots_per_s
@@ -640,18 +639,25 @@ impl ContactModel {
                     speed_m_per_s: self.direction * mid.speed_m_per_s,
                     damping_s: p.damping.at(mid.speed_m_per_s),
                 };
-                self.tread.sweep(&contact, p.kinematics, &law, sweep)
-            };
-            let force = self.direction * integrals.force_n(contact.load_n);
+                self.tread.sweep(&contact, p.kinematics, &law, sweep);
+            }
+            // Only an integrated wheel needs the force inside the step.
             self.wheel_speed_rad_per_s = match p.wheel.mode {
                 WheelMode::Prescribed => omega,
-                WheelMode::Integrated => wheel::spin(
-                    omega,
-                    -force * contact.loaded_radius_m + inputs.drive_torque_nm,
-                    inputs.brake_torque_nm,
-                    p.wheel.inertia_kg_m2,
-                    substep,
-                ),
+                WheelMode::Integrated => {
+                    let force = self.direction
+                        * self
+                            .tread
+                            .integrals(&contact, law.stiffness_n_per_m3)
+                            .force_n(contact.load_n);
+                    wheel::spin(
+                        omega,
+                        -force * contact.loaded_radius_m + inputs.drive_torque_nm,
+                        inputs.brake_torque_nm,
+                        p.wheel.inertia_kg_m2,
+                        substep,
+                    )
+                }
             };
             self.contact = contact;
             elapsed += substep;
@@ -712,7 +718,10 @@ impl ContactModel {
         let omega = self.direction * self.wheel_speed_rad_per_s;
         let speed = self.direction * self.inputs.speed_m_per_s;
         let slots_per_s = xi_rate(&contact, omega) / self.tread.spacing();
-        if slots_per_s > 0.0 {
+        // A spin so slow that a slot takes longer than this is a locked wheel (a denormal ω
+        // would make the march's slot time infinite).
+        const LONGEST_SLOT_S: f64 = 1e9;
+        if slots_per_s * LONGEST_SLOT_S > 1.0 {
             let max_substep = self.max_substep(&contact, false);
             self.tread.march_steady(
                 &contact,

@@ -132,14 +132,22 @@ impl TreadElement {
     fn bound(&mut self, pressure_pa: f64, law: &TreadLaw) {
         let kx = law.stiffness_n_per_m3;
         if self.is_sliding() {
+            self.damping_stress_pa = 0.0;
             self.deformation_m = self.slide_direction
                 * law.friction.coefficient(self.sliding_speed_m_per_s)
                 * pressure_pa
                 / kx;
         } else if self.deformation_m.abs() > law.stick_limit_m_per_pa * pressure_pa {
+            self.damping_stress_pa = 0.0;
             self.slide_direction = self.deformation_m.signum();
             self.sliding_speed_m_per_s = 0.0;
             self.deformation_m = self.slide_direction * law.stick_limit_m_per_pa * pressure_pa;
+        } else {
+            // The damping stress stays within what static friction holds, as the sweep keeps it.
+            let limit = law.friction.static_limit() * pressure_pa;
+            let elastic = kx * self.deformation_m;
+            self.damping_stress_pa =
+                (elastic + self.damping_stress_pa).clamp(-limit, limit) - elastic;
         }
     }
 }
@@ -365,14 +373,14 @@ impl TreadState {
         nodes[j] + phase * (nodes[j + 1] - nodes[j])
     }
 
-    /// Moves every element through one substep; returns the quadratures at its end.
+    /// Moves every element through one substep.
     pub fn sweep(
         &mut self,
         contact: &Contact,
         kinematics: Kinematics,
         law: &TreadLaw,
         sweep: Sweep,
-    ) -> Integrals {
+    ) {
         self.refresh_nodes(contact, kinematics, law);
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
@@ -419,7 +427,6 @@ impl TreadState {
         } else {
             self.phase = sweep.phase_end;
         }
-        self.integrals(contact, kx)
     }
 
     /// Trapezoid weights over where the elements are, with the edges as end points (x = ±a,

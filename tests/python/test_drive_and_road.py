@@ -169,3 +169,16 @@ def test_step_sizes_outside_the_tested_range_warn(fmu_path, h, status):
 
 
 from ctypes import c_double as ctypes_double, c_uint as ctypes_uint  # noqa: E402
+
+
+def test_a_step_longer_than_ten_seconds_is_refused_and_nothing_changes(fmu_path):
+    from fmpy.fmi1 import FMICallException
+
+    with TireFMU(fmu_path) as tire:
+        tire.step(1e-3)
+        before = tire.get("Fx", "omegaWheel")
+        with pytest.raises(FMICallException):
+            tire.fmu.doStep(currentCommunicationPoint=tire.time, communicationStepSize=1e300)
+        assert any("at most 10 s" in m for s, _, m in tire.messages if s == 3)
+        assert tire.get("Fx", "omegaWheel") == before
+        assert tire.step(1e-3) == 0, "the instance goes on"

@@ -18,21 +18,11 @@ use std::path::{Path, PathBuf};
 use brake_contact::physics::geometry::deflection_with_gradient;
 use nalgebra::{DMatrix, DVector};
 
+pub use crate::measurements::{parse_csv, Row};
 use crate::Result;
 
 /// The model describes a tire when its deflections fit within this rms [m].
 pub const RMS_LIMIT_M: f64 = 1.0e-3;
-
-/// One measured footprint, SI units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Row {
-    pub line: usize,
-    pub pressure_pa: f64,
-    pub load_n: f64,
-    pub width_m: f64,
-    pub length_m: f64,
-    pub deflection_m: f64,
-}
 
 /// A fitted constant with its standard error.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,102 +48,11 @@ pub struct Fit {
     pub max_length_m: f64,
 }
 
-/// Column kinds, recognised by the start of the header name.
-const COLUMNS: [(&str, &[&str]); 5] = [
-    ("pressure", &["pressure", "pa"]),
-    ("load", &["load", "fz"]),
-    ("width", &["width", "wc"]),
-    ("length", &["length", "lc"]),
-    ("deflection", &["deflection", "dr"]),
-];
-
-fn unit_factor(column: &str, unit: &str) -> Option<f64> {
-    Some(match (column, unit) {
-        ("pressure", "bar") => 1e5,
-        ("pressure", "kPa") => 1e3,
-        ("pressure", "Pa") => 1.0,
-        ("load", "N") => 1.0,
-        ("load", "kN") => 1e3,
-        ("width" | "length" | "deflection", "mm") => 1e-3,
-        ("width" | "length" | "deflection", "m") => 1.0,
-        _ => return None,
-    })
-}
-
 /// Reads the measurements; the header must give every column with its unit, e.g.
 /// `pressure [bar],load [N],width [mm],length [mm],deflection [mm]`.
 pub fn read_csv(path: &Path) -> Result<Vec<Row>> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     parse_csv(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-pub fn parse_csv(text: &str) -> Result<Vec<Row>> {
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(true)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let header = reader
-        .headers()
-        .map_err(|e| format!("line 1: {e}"))?
-        .clone();
-    let mut index = [usize::MAX; 5];
-    let mut factor = [0.0; 5];
-    for (i, field) in header.iter().enumerate() {
-        let (name, unit) = match (field.find('['), field.find(']')) {
-            (Some(open), Some(close)) if close > open => (field[..open].trim().to_lowercase(), field[open + 1..close].trim()),
-            _ => return Err(format!("line 1: column {field:?} has no unit; write it as \"name [unit]\", e.g. \"load [N]\"")),
-        };
-        let Some(k) = COLUMNS
-            .iter()
-            .position(|(_, keys)| keys.iter().any(|key| name.starts_with(key)))
-        else {
-            return Err(format!("line 1: unknown column {field:?}; expected pressure, load, width, length, deflection"));
-        };
-        let kind = COLUMNS[k].0;
-        factor[k] = unit_factor(kind, unit).ok_or_else(|| {
-            format!("line 1: unit {unit:?} is not one for {kind} (SI or bar/kN/mm)")
-        })?;
-        index[k] = i;
-    }
-    if let Some(k) = index.iter().position(|&i| i == usize::MAX) {
-        return Err(format!("line 1: no {} column", COLUMNS[k].0));
-    }
-    let mut rows = Vec::new();
-    for (n, record) in reader.records().enumerate() {
-        let line = n + 2;
-        let record = record.map_err(|e| format!("line {line}: {e}"))?;
-        let mut v = [0.0; 5];
-        for k in 0..5 {
-            let raw = record
-                .get(index[k])
-                .ok_or_else(|| format!("line {line}: missing the {} value", COLUMNS[k].0))?;
-            let x: f64 = raw.parse().map_err(|_| {
-                format!(
-                    "line {line}: {} value {raw:?} is not a number",
-                    COLUMNS[k].0
-                )
-            })?;
-            if !(x.is_finite() && x > 0.0) {
-                return Err(format!(
-                    "line {line}: {} value {raw:?} must be positive",
-                    COLUMNS[k].0
-                ));
-            }
-            v[k] = x * factor[k];
-        }
-        rows.push(Row {
-            line,
-            pressure_pa: v[0],
-            load_n: v[1],
-            width_m: v[2],
-            length_m: v[3],
-            deflection_m: v[4],
-        });
-    }
-    if rows.len() < 3 {
-        return Err(format!("{} rows: the fit needs at least 3", rows.len()));
-    }
-    Ok(rows)
 }
 
 /// Eq. 2 (the physics core's) and its derivatives with respect to C1 and C2.

@@ -3,6 +3,7 @@
 mod docs;
 mod fit;
 mod fmu;
+mod measurements;
 mod python;
 mod steady;
 
@@ -17,6 +18,10 @@ tasks:
   demo [--quick]   build the FMU, set up .venv, run the ABS demo into out/
   test             build the FMU, run cargo test and the pytest suite (what CI runs)
   bench            criterion benchmarks of the physics and of the C ABI
+  miri             the physics core's unit tests and the FFI layer (tests/miri_ffi.rs) under Miri
+  fuzz [--seconds N] [TARGET ..]
+                   coverage-guided fuzzing (cargo-fuzz, nightly) of the five targets in fuzz/,
+                   N seconds each (default 600); new inputs land in fuzz/corpus/
   sweep SPEC [--out DIR] [--scheduler ADDRESS] [--workers N]
                    a parameter sweep of braking stops on Dask (scripts/sweep.py; sweeps/*.toml)
   steady [k=v ..]  print the steady solution for the Table 6 inputs as JSON
@@ -33,6 +38,8 @@ fn main() -> ExitCode {
         Some("demo") => demo(&args[1..]),
         Some("test") => test(),
         Some("bench") => bench(),
+        Some("fuzz") => fuzz(&args[1..]),
+        Some("miri") => miri(),
         Some("steady") => steady::print(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
         Some("fit") => fit::command(&args[1..]),
@@ -97,6 +104,7 @@ fn test() -> Result {
         .env("BRAKE_CONTACT_FMU", &fmu)
         .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe))?;
     memcheck(&fmu)?;
+    miri()?;
     let python = python::venv()?;
     run(Command::new(python)
         .current_dir(root())
@@ -123,6 +131,81 @@ fn memcheck(fmu: &Path) -> Result {
         .args(["1000", "--no-rss-check"])
         .env("BRAKE_CONTACT_FMU", fmu))
     .map_err(|e| format!("{e} (valgrind memcheck; install valgrind if it is missing)"))
+}
+
+/// The crate's unit tests (the physics core, settings, state machine) and the exports called
+/// as Rust functions (tests/miri_ffi.rs) under Miri on the nightly toolchain; adds the miri
+/// and rust-src components when they are missing.
+fn miri() -> Result {
+    run(Command::new("rustup").args([
+        "component",
+        "add",
+        "miri",
+        "rust-src",
+        "--toolchain",
+        "nightly",
+    ]))?;
+    // rustup's `cargo` proxy, which knows `+nightly` (CARGO is the stable toolchain's own).
+    run(Command::new("cargo")
+        .current_dir(root())
+        .args(["+nightly", "miri", "test", "--lib", "--test", "miri_ffi"]))
+}
+
+/// The fuzz targets of fuzz/Cargo.toml.
+const FUZZ_TARGETS: [&str; 5] = [
+    "call_sequence",
+    "setters",
+    "deserialize_state",
+    "state_payload",
+    "calibration_csv",
+];
+
+/// `cargo +nightly fuzz run` for each target, one after the other; installs cargo-fuzz first
+/// when it is missing.
+fn fuzz(args: &[String]) -> Result {
+    let mut seconds = 600u64;
+    let mut targets = Vec::new();
+    let mut rest = args.iter();
+    while let Some(a) = rest.next() {
+        if a == "--seconds" {
+            seconds = rest
+                .next()
+                .and_then(|s| s.parse().ok())
+                .ok_or("--seconds takes a whole number")?;
+        } else if FUZZ_TARGETS.contains(&a.as_str()) {
+            targets.push(a.as_str());
+        } else {
+            return Err(format!(
+                "unknown fuzz target {a:?}; the targets are {FUZZ_TARGETS:?}"
+            ));
+        }
+    }
+    if targets.is_empty() {
+        targets = FUZZ_TARGETS.to_vec();
+    }
+    let have = Command::new("cargo")
+        .args(["fuzz", "--version"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !have {
+        run(Command::new("cargo").args([
+            "install",
+            "--locked",
+            "cargo-fuzz",
+            "--version",
+            "0.13.2",
+        ]))?;
+    }
+    let dir = root().join("fuzz");
+    for target in targets {
+        run(Command::new("cargo")
+            .current_dir(&dir)
+            .args(["+nightly", "fuzz", "run", "-O", target])
+            .arg(format!("corpus/{target}"))
+            .args(["--", "-rss_limit_mb=2048", "-timeout=10"])
+            .arg(format!("-max_total_time={seconds}")))?;
+    }
+    Ok(())
 }
 
 /// scripts/sweep.py in the project's Python, on the freshly packaged FMU.

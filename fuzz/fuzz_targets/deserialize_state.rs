@@ -1,0 +1,7 @@
+//! Fuzz target `deserialize_state`: see tests/fuzzing/mod.rs for what it does and the invariants it checks.
+#![no_main]
+
+#[path = "../../tests/fuzzing/mod.rs"]
+mod fuzzing;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| fuzzing::deserialize_state(data));
