@@ -674,3 +674,15 @@ fn a_denormal_spin_starts_as_a_locked_wheel_not_as_nan() {
     assert!(r.longitudinal_force_n.is_finite() && r.wheel_acceleration_rad_per_s2.is_finite());
     assert_eq!(r.longitudinal_force_n, 0.0);
 }
+
+#[test]
+fn mirroring_a_tread_a_hair_past_an_entry_keeps_its_phase_below_one() {
+    // Found by the fuzzer (state_payload): θ = 1e-200 mirrored to 1 − θ = 1.0, and the next
+    // substep lasted zero seconds (a NaN spin).
+    let mut tread = brake_contact::physics::tread::TreadState::from_parts(
+        vec![brake_contact::physics::tread::TreadElement::default(); 40],
+        1e-200,
+    );
+    tread.mirror();
+    assert!(tread.phase() < 1.0 && tread.phase() > 0.99);
+}

@@ -281,8 +281,11 @@ impl TreadState {
             e.deformation_m = -e.deformation_m;
             e.slide_direction = -e.slide_direction;
         }
+        // 1 − θ rounds to 1 for θ below half an ulp of 1: the phase must stay below 1, or the
+        // next substep would last zero seconds (found by the fuzzer: a NaN spin).
+        const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
         self.phase = if self.phase > 0.0 {
-            1.0 - self.phase
+            (1.0 - self.phase).min(BELOW_ONE)
         } else {
             0.0
         };
