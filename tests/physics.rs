@@ -686,3 +686,15 @@ fn mirroring_a_tread_a_hair_past_an_entry_keeps_its_phase_below_one() {
     tread.mirror();
     assert!(tread.phase() < 1.0 && tread.phase() > 0.99);
 }
+
+#[test]
+fn a_step_of_a_denormal_duration_changes_nothing_and_gives_no_nan() {
+    // Found by the fuzzer (call_sequence): fmi2DoStep with h = 1.2e-321 s made 1/dt infinite.
+    let (p, base) = table6();
+    let mut m = ContactModel::new(p, &base, Start::Steady).unwrap();
+    let before = m.longitudinal_force_n();
+    m.advance(1.2e-321, &base).unwrap();
+    assert_eq!(m.longitudinal_force_n(), before);
+    m.advance(1e-3, &base).unwrap();
+    assert!(m.longitudinal_force_n().is_finite());
+}

@@ -67,6 +67,8 @@ pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
 const SUBSTEPS_PER_RADIAN: f64 = 5.0;
+/// Steps shorter than this move nothing: the tread and the wheel stay [s].
+const SHORTEST_STEP_S: f64 = 1e-12;
 /// A contact crossed faster than this is taken as quasi-steady within the substep [s].
 const MIN_TRANSIT_S: f64 = 1e-6;
 
@@ -573,7 +575,9 @@ impl ContactModel {
         };
         let mut report = StepReport::default();
         let mut was_saturated = self.contact.is_saturated();
-        let mut elapsed = 0.0;
+        // A step too short to move anything (its 1/dt would overflow: found by the fuzzer, a
+        // step of 1e-321 s gave NaN) only takes the end inputs.
+        let mut elapsed = if dt < SHORTEST_STEP_S { dt } else { 0.0 };
         while elapsed < dt {
             let (inputs, contact) = if end == start {
                 (*start, contact_start)

@@ -134,6 +134,11 @@ pub fn callbacks() -> fmi2CallbackFunctions {
     }
 }
 
+/// FUZZ_TRACE=1 prints every call of a sequence (to read a finding).
+fn trace() -> bool {
+    std::env::var_os("FUZZ_TRACE").is_some()
+}
+
 fn status_is_allowed(function: &str, status: c_int) {
     assert!(
         (0..=3).contains(&status),
@@ -244,6 +249,9 @@ pub fn one_setter(c: fmi2Component, b: &mut Bytes) {
         }
     };
     status_is_allowed("a setter", status);
+    if trace() {
+        eprintln!("  setter refs {refs:?}: status {status}");
+    }
     if status == ERROR {
         assert_eq!(
             fingerprint(c),
@@ -563,6 +571,12 @@ pub fn call_sequence(data: &[u8]) {
             }
         };
         status_is_allowed("an export", status);
+        if trace() {
+            eprintln!(
+                "call {calls}: op {} on instance {which}: status {status}, t = {t}",
+                op % 22
+            );
+        }
     }
     for (i, mut s) in states {
         unsafe { fmi2FreeFMUstate(instances[i], &mut s) };
