@@ -1,7 +1,7 @@
 //! The values of parameters and inputs, mapped onto the physics types.
 
 use super::description::{
-    selectors, BooleanVariable, Causality, IntegerVariable, RealVariable, BOOLEAN_VARIABLES,
+    selectors, BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES,
     INTEGER_VARIABLES, REAL_VARIABLES,
 };
 use crate::physics::{
@@ -194,10 +194,7 @@ impl Settings {
         let mut copy = *self;
         for info in REAL_VARIABLES {
             if let Some(value) = copy.real_mut(info.variable).map(|v| *v) {
-                // An input may have ramped past its range through its derivative: finite is
-                // what the physics needs of it (it checks the rest).
-                let ranged = info.causality != Causality::Input;
-                if !value.is_finite() || (ranged && !info.in_range(value)) {
+                if !value.is_finite() || !info.in_range(value) {
                     return Err(format!(
                         "{} = {value} is outside {} {}",
                         info.name,
