@@ -83,6 +83,7 @@ fn state_payload_corpus() {
 #[test]
 fn a_real_state_is_a_seed() {
     let state = fuzzing::a_serialized_state();
+    brake_contact::fmi::snapshot::deserialize(&state).expect("a real state restores");
     fuzzing::deserialize_state(&state);
     // The payload alone, framed again by the target, restores too.
     fuzzing::state_payload(&state[54..state.len() - 4]);

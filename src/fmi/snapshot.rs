@@ -173,6 +173,20 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         .map(ContactModel::from_state)
         .transpose()
         .map_err(|e| format!("inconsistent contact state: {e}"))?;
+    if let Some(m) = &model {
+        // The model is made from the settings: its parameters must be theirs, and its inputs
+        // (those of the last step) within the declared ranges too.
+        let settings = wire.settings;
+        if m.params().on_road(&settings.inputs) != settings.model_params() {
+            return Err(
+                "inconsistent state: the contact model's parameters are not the settings'".into(),
+            );
+        }
+        let mut last = settings;
+        last.inputs = m.state().inputs;
+        last.check_all()
+            .map_err(|e| format!("inconsistent contact state: {e}"))?;
+    }
     Ok(Snapshot {
         state,
         settings: wire.settings,

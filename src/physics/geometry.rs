@@ -41,6 +41,9 @@ impl Default for TireParams {
 /// Below this deflection Eq. 3 is replaced by a power law (the paper's data start near 20 mm).
 pub const LIGHT_LOAD_JOIN_DEFLECTION_M: f64 = 0.015;
 
+/// Below this contact length there is no contact [m].
+pub const MIN_CONTACT_LENGTH_M: f64 = 1e-9;
+
 /// The model's validity limit on the deflection, as a share of R0. Beyond about 0.3·R0 a
 /// passenger tire's sidewall is flat and its rim nears the road; the paper's data end at
 /// 0.13·R0, and Eq. 6's rigid rotation loses its slip stiffness as a/h grows toward 1.
@@ -165,7 +168,9 @@ impl Contact {
         let geometric_length_m = tire.contact_length_m(deflection_m)?;
         let loaded_radius_m = tire.free_radius_m - deflection_m;
         let load_n = load_n.max(0.0);
-        if load_n == 0.0 || geometric_length_m == 0.0 {
+        // A contact shorter than a nanometre carries nothing (its peak pressure would not be
+        // finite: found by the fuzzer with extreme constants and a vanishing deflection).
+        if load_n == 0.0 || geometric_length_m < MIN_CONTACT_LENGTH_M {
             return Ok(Contact::airborne(tire));
         }
         let pressure =
