@@ -698,3 +698,17 @@ fn a_step_of_a_denormal_duration_changes_nothing_and_gives_no_nan() {
     m.advance(1e-3, &base).unwrap();
     assert!(m.longitudinal_force_n().is_finite());
 }
+
+#[test]
+fn a_long_held_step_skips_the_repeating_slots_and_lands_where_short_steps_do() {
+    // Held conditions for more than a transit repeat slot after slot (the advance skips them).
+    let (p, base) = table6();
+    let mut long = ContactModel::new(p, &base, Start::Undeformed).unwrap();
+    let mut short = ContactModel::new(p, &base, Start::Undeformed).unwrap();
+    long.advance(2.0, &base).unwrap();
+    for _ in 0..2000 {
+        short.advance(1e-3, &base).unwrap();
+    }
+    let (a, b) = (long.longitudinal_force_n(), short.longitudinal_force_n());
+    assert!((a - b).abs() <= 1e-6 * b.abs(), "{a} vs {b}");
+}

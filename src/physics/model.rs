@@ -578,6 +578,9 @@ impl ContactModel {
         // A step too short to move anything (its 1/dt would overflow: found by the fuzzer, a
         // step of 1e-321 s gave NaN) only takes the end inputs.
         let mut elapsed = if dt < SHORTEST_STEP_S { dt } else { 0.0 };
+        // Slots crossed in this advance with the same held conditions (prescribed wheel).
+        let periodic = end == start && p.wheel.mode == WheelMode::Prescribed;
+        let mut slots_crossed = 0.0;
         while elapsed < dt {
             let (inputs, contact) = if end == start {
                 (*start, contact_start)
@@ -619,6 +622,16 @@ impl ContactModel {
                     slots_per_s,
                     max_substep,
                 );
+            } else if periodic
+                && slots_crossed > (self.tread.len() + 1) as f64
+                && (dt - elapsed) * slots_per_s >= 2.0
+            {
+                // Held conditions for more than a transit: every element entered under them, so
+                // the tread repeats itself slot after slot. Skip the whole slots left but one:
+                // the state is the same after them (a step of seconds at 300 m/s would
+                // otherwise take millions of substeps: found by the fuzzer).
+                let whole = ((dt - elapsed) * slots_per_s - 1.0).floor();
+                substep = whole / slots_per_s;
             } else {
                 let to_boundary = if slots_per_s > 0.0 {
                     (1.0 - self.tread.phase()) / slots_per_s
@@ -665,6 +678,7 @@ impl ContactModel {
             };
             self.contact = contact;
             elapsed += substep;
+            slots_crossed += substep * slots_per_s;
         }
         // Leave the contact (and its nodes) as the end inputs define it, so that the state is
         // a function of what `state()` saves.
