@@ -49,7 +49,7 @@ pub fn package() -> Result<PathBuf> {
 /// (so that its unwinding is the packaged library's), in its own target directory.
 pub fn panic_probe_library() -> Result<PathBuf> {
     let target = root().join("target").join("panic-probe");
-    let status = zigbuild_command()?
+    let status = zigbuild_command(&linux_target())?
         .args(["--features", "panic-probe", "--target-dir"])
         .arg(&target)
         .status()
@@ -102,7 +102,6 @@ fn exported_symbols(library: &Path) -> Result<Vec<String>> {
 /// a module-definition file naming what the Linux library exports, the 34 fmi2 functions.
 fn build_windows(linux_library: &Path) -> Result<PathBuf> {
     ensure_rust_target(WINDOWS_TRIPLE)?;
-    let (tool, venv_bin) = zigbuild()?;
     let exports = exported_symbols(linux_library)?;
     let def = root()
         .join("target")
@@ -116,22 +115,11 @@ fn build_windows(linux_library: &Path) -> Result<PathBuf> {
             .join("\n")
     );
     std::fs::write(&def, text).map_err(|e| format!("{}: {e}", def.display()))?;
-    let status = std::process::Command::new(tool)
-        .current_dir(root())
-        .env("PATH", path_with(&venv_bin)?)
+    let status = zigbuild_command(WINDOWS_TRIPLE)?
         .env(
             "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS",
             format!("-C link-arg={}", def.display()),
         )
-        .args([
-            "zigbuild",
-            "--release",
-            "--lib",
-            "--package",
-            "brake-contact",
-            "--target",
-            WINDOWS_TRIPLE,
-        ])
         .status()
         .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
     if !status.success() {
@@ -192,9 +180,13 @@ fn zigbuild() -> Result<(PathBuf, PathBuf)> {
     Ok((tool, venv_bin))
 }
 
-/// `cargo zigbuild --release --lib --package brake-contact` for glibc GLIBC_BASELINE, to be
-/// completed.
-fn zigbuild_command() -> Result<std::process::Command> {
+/// The Linux target, for glibc GLIBC_BASELINE (cargo-zigbuild's `triple.version` form).
+fn linux_target() -> String {
+    format!("{HOST_TRIPLE}.{GLIBC_BASELINE}")
+}
+
+/// `cargo zigbuild --release --lib --package brake-contact --target TARGET`, to be completed.
+fn zigbuild_command(target: &str) -> Result<std::process::Command> {
     let (tool, venv_bin) = zigbuild()?;
     let mut cmd = std::process::Command::new(tool);
     cmd.current_dir(root())
@@ -206,15 +198,15 @@ fn zigbuild_command() -> Result<std::process::Command> {
             "--package",
             "brake-contact",
             "--target",
-        ])
-        .arg(format!("{HOST_TRIPLE}.{GLIBC_BASELINE}"));
+            target,
+        ]);
     Ok(cmd)
 }
 
 /// The packaged library, reading the cdylib path and the build script's OUT_DIR from cargo's
 /// JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {
-    let output = zigbuild_command()?
+    let output = zigbuild_command(&linux_target())?
         .arg("--message-format=json-render-diagnostics")
         .stderr(Stdio::inherit())
         .output()
