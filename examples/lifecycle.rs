@@ -60,6 +60,8 @@ fn cycle(api: &Api, k: usize) {
             (api.fmi2DeSerializeFMUstate)(inst.c, bytes.as_ptr(), size, &mut copy),
             ERROR
         );
+        // That fmi2Error left the error state; the state taken before restores the instance.
+        assert_eq!((api.fmi2SetFMUstate)(inst.c, state), OK);
         assert_eq!((api.fmi2FreeFMUstate)(inst.c, &mut state), OK);
         assert_eq!((api.fmi2Terminate)(inst.c), OK);
     }

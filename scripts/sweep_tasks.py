@@ -196,7 +196,7 @@ def run_stop(fmu_path, stop):
             value = getattr(result, o)
             row[o] = float(value() if callable(value) else value)
     except Exception as e:  # noqa: BLE001 - a stop's failure is data, the sweep goes on
-        errors = [m for s, _, m in tire.messages[-20:] if s >= 3]
+        errors = [m for s, _, m in tire.messages[-20:] if s >= 2]  # fmi2Discard and worse
         row.update(status="error", message=f"{type(e).__name__}: {e}; {' | '.join(errors)}"[:2000])
         for o in OUTPUTS:
             row[o] = float("nan")

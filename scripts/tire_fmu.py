@@ -114,9 +114,25 @@ class TireFMU:
         self.time += h
         return status
 
+    def save(self):
+        """fmi2GetFMUstate, with the time: a point to come back to (after an fmi2Error, say)."""
+        return self.fmu.getFMUstate(), self.time
+
+    def restore(self, saved):
+        """fmi2SetFMUstate of what save() returned; the state stays valid for more restores."""
+        state, self.time = saved
+        self.fmu.setFMUstate(state)
+
+    def forget(self, saved):
+        self.fmu.freeFMUstate(saved[0])
+
     def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
+        """fmi2Terminate, then fmi2FreeInstance even when Terminate fails (it is illegal in the
+        error state)."""
+        try:
+            self.fmu.terminate()
+        finally:
+            self.fmu.freeInstance()
 
     def __enter__(self):
         return self

@@ -186,7 +186,7 @@ fn rejected_values_leave_everything_as_it_was() {
     let fz = vr("Fz");
     for bad in [f64::NAN, f64::INFINITY, -f64::INFINITY, 1e9] {
         i.log.clear();
-        assert_eq!(i.set(fz, bad), ERROR);
+        assert_eq!(i.set(fz, bad), DISCARD, "a refused value is discarded");
         assert!(
             i.log.text().contains(&format!("Fz = {bad}")),
             "{}",
@@ -198,21 +198,29 @@ fn rejected_values_leave_everything_as_it_was() {
             i.log.text()
         );
         assert_eq!(i.get(fz), 3000.0);
+        assert_eq!(i.machine_state(), "StepComplete");
     }
-    // A fixed parameter cannot change after initialization; a tunable one can.
-    assert_eq!(i.set(vr("tire.R0"), 0.3), ERROR);
-    assert_eq!(i.get(vr("tire.R0")), 0.2828);
+    // A tunable parameter can change after initialization.
     assert_eq!(i.set(vr("friction.scale"), 0.5), OK);
     assert_eq!(i.step(0.0, 1e-3), OK);
     assert!(i.get(vr("mu")) < 0.55);
     // pa + po ≤ 0.
-    assert_eq!(i.set(vr("pa"), 0.0), ERROR);
+    assert_eq!(i.set(vr("pa"), 0.0), DISCARD);
     assert!(
         i.log.text().contains("pa + tire.po must be > 0"),
         "{}",
         i.log.text()
     );
     assert_eq!(i.get(vr("pa")), 2e5);
+    // A fixed parameter cannot change after initialization: a master error, fmi2Error and
+    // the error state, with the value as it was.
+    let before = i.save();
+    assert_eq!(i.set(vr("tire.R0"), 0.3), ERROR);
+    assert_eq!(i.get(vr("tire.R0")), 0.2828);
+    assert_eq!(i.machine_state(), "Error");
+    assert_eq!(i.restore(before), OK);
+    assert_eq!(i.step(1e-3, 1e-3), OK);
+    i.free_state(before);
 }
 
 #[test]
@@ -221,11 +229,12 @@ fn the_logger_gets_percent_signs_intact_and_a_category() {
     let i = Instance::new(&api, "log %s %n %d");
     i.initialize(None);
     i.log.clear();
-    assert_eq!(i.set(vr("friction.scale"), 7.0), ERROR);
+    assert_eq!(i.set(vr("friction.scale"), 7.0), DISCARD);
     let lines = i.log.lines.lock().unwrap().clone();
     assert_eq!(lines.len(), 1);
-    assert_eq!(lines[0].0, ERROR);
-    assert_eq!(lines[0].1, "logStatusError");
+    assert_eq!(lines[0].0, DISCARD);
+    assert_eq!(lines[0].1, "logStatusWarning");
+    assert!(lines[0].2.starts_with("fmi2SetReal: "), "{}", lines[0].2);
     // A message with format directives in it arrives as written: the logger gets "%s".
     let directives = CString::new("cat%s%n%d%%").unwrap();
     unsafe {
@@ -236,6 +245,9 @@ fn the_logger_gets_percent_signs_intact_and_a_category() {
     }
     let text = i.log.text();
     assert!(text.contains("\"cat%s%n%d%%\""), "{text}");
+    // That fmi2Error left the error state; Reset leaves it.
+    unsafe { assert_eq!((api.fmi2Reset)(i.c), OK) };
+    i.initialize(None);
     // And every line carries the instance name, percent signs intact.
     let names = i.log.names.lock().unwrap().clone();
     assert!(names.len() >= 2);
@@ -249,7 +261,9 @@ fn the_logger_gets_percent_signs_intact_and_a_category() {
         assert_eq!((api.fmi2Terminate)(i.c), OK);
     }
     assert!(
-        i.log.text().contains("logEvents: terminated"),
+        i.log
+            .text()
+            .contains("logEvents: fmi2Terminate: terminated"),
         "{}",
         i.log.text()
     );
@@ -267,9 +281,19 @@ fn do_step_checks_time() {
     let api = Api::load();
     let i = Instance::new(&api, "time");
     i.initialize(Some(0.01));
-    assert_eq!(i.step(0.0, 0.0), ERROR);
-    assert_eq!(i.step(0.0, -1e-3), ERROR);
-    assert_eq!(i.step(0.5, 1e-3), ERROR, "wrong communication point");
+    let start = i.save();
+    for (t, h) in [
+        (0.0, 0.0),
+        (0.0, -1e-3),
+        (0.5, 1e-3),
+        (0.0, f64::NAN),
+        (0.0, 11.0),
+    ] {
+        assert_eq!(i.step(t, h), ERROR, "t = {t}, h = {h}");
+        assert_eq!(i.machine_state(), "Error");
+        assert_eq!(i.restore(start), OK);
+    }
+    i.free_state(start);
     // Jitter as t0 + n·h produces it.
     let mut t = 0.0;
     for n in 0..9 {
@@ -277,7 +301,6 @@ fn do_step_checks_time() {
         assert_eq!(i.step(jittered, 1e-3), OK, "{}", i.log.text());
         t = jittered + 1e-3;
     }
-    assert_eq!(i.step(t, 0.002), ERROR, "past stopTime");
     let mut last = 0.0;
     unsafe { assert_eq!((api.fmi2GetRealStatus)(i.c, 2, &mut last), OK) };
     assert!((last - 0.009).abs() < 1e-12);
@@ -288,6 +311,13 @@ fn do_step_checks_time() {
         assert_eq!((api.fmi2GetStatus)(i.c, 0, &mut s), DISCARD);
     }
     assert_eq!(terminated, 0);
+    assert_eq!(
+        i.machine_state(),
+        "StepComplete",
+        "a status not provided changes nothing"
+    );
+    assert_eq!(i.step(t, 0.002), ERROR, "past stopTime");
+    assert_eq!(i.machine_state(), "Error");
 }
 
 #[test]
@@ -342,7 +372,9 @@ fn unsupported_capabilities_say_why() {
         );
     }
     assert!(
-        i.log.text().contains("fmi2CancelStep: not supported"),
+        i.log
+            .text()
+            .contains("fmi2CancelStep: illegal call sequence (not allowed in state StepComplete)"),
         "{}",
         i.log.text()
     );

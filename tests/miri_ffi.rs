@@ -79,15 +79,19 @@ fn lifecycle_states_and_bad_arrays() {
         let mut out = [0.0; 2];
         assert_eq!(fmi2GetReal(c, refs.as_ptr(), 2, out.as_mut_ptr()), 0);
         assert!(out[0] < 0.0 && out[1] > 0.0);
-        // NULL with a length, and NULL with none.
+        // A state to come back to after an fmi2Error (the error state).
+        let mut good: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut good), 0);
+        // NULL with a length: fmi2Error; NULL with none is fine, and gets work in the error state.
         assert_eq!(fmi2GetReal(c, refs.as_ptr(), 2, std::ptr::null_mut()), 3);
         assert_eq!(fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()), 0);
         assert_eq!(fmi2SetReal(c, std::ptr::null(), 1, out.as_ptr()), 3);
+        assert_eq!(fmi2SetFMUstate(c, good), 0);
         // A short array: one value for one reference, though two references exist.
         let fz = [vr("Fz")];
         assert_eq!(fmi2SetReal(c, fz.as_ptr(), 1, [2900.0].as_ptr()), 0);
-        // A refused value, logged with its name and value.
-        assert_eq!(fmi2SetReal(c, fz.as_ptr(), 1, [f64::NAN].as_ptr()), 3);
+        // A refused value, logged with its name and value: fmi2Discard, the state stays.
+        assert_eq!(fmi2SetReal(c, fz.as_ptr(), 1, [f64::NAN].as_ptr()), 2);
         // States: get, step, set back, serialize, deserialize, free.
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut state), 0);
@@ -113,13 +117,15 @@ fn lifecycle_states_and_bad_arrays() {
         assert_eq!(fmi2SetFMUstate(c, back), 0);
         assert_eq!(fmi2FreeFMUstate(c, &mut back), 0);
         assert_eq!(fmi2FreeFMUstate(c, &mut state), 0);
-        assert!(state.is_null());
-        // Log lines with % in what they quote.
-        let category = CString::new("%s%n%d").unwrap();
-        assert_eq!(fmi2SetDebugLogging(c, 1, 1, &category.as_ptr()), 3);
+        assert_eq!(fmi2FreeFMUstate(c, &mut good), 0);
+        assert!(state.is_null() && good.is_null());
         let mut flag: c_int = 0;
         assert_eq!(fmi2GetBooleanStatus(c, 3, &mut flag), 0); // fmi2Terminated
         assert_eq!(fmi2Terminate(c), 0);
+        // Log lines with % in what they quote.
+        let category = CString::new("%s%n%d").unwrap();
+        assert_eq!(fmi2SetDebugLogging(c, 1, 1, &category.as_ptr()), 3);
+        assert_eq!(fmi2Reset(c), 0);
         fmi2FreeInstance(c);
     }
     #[cfg(miri)]

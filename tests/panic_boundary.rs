@@ -29,6 +29,11 @@ fn a_panic_becomes_fatal_with_a_log_line_and_the_host_lives_on() {
     assert!(log.contains("logStatusFatal"), "{log}");
     // Fatal ends the instance: everything but FreeInstance is refused, without another panic.
     assert_eq!(inst.step(1e-3, 1e-3), ERROR);
+    assert_eq!(inst.machine_state(), "Fatal");
+    let mut state = std::ptr::null_mut();
+    assert_eq!(unsafe { (api.fmi2GetFMUstate)(inst.c, &mut state) }, ERROR);
+    unsafe { assert_eq!((api.fmi2Reset)(inst.c), ERROR) };
+    assert_eq!(inst.machine_state(), "Fatal");
     // Other instances in the same process are unaffected.
     let other = Instance::new(&api, "bystander");
     other.initialize(None);

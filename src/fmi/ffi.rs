@@ -1,20 +1,21 @@
 //! The FMI 2.0 C ABI: the only unsafe code of the crate.
 //!
 //! Each export is a few lines made by [`fmi_export!`], which turns the component pointer
-//! into a `&mut Slave` (NULL → fmi2Error), checks the call against the state mask of
-//! [`super::state::allowed`], runs the body inside `catch_unwind` (a panic becomes
-//! fmi2Fatal and a log line) and logs the failure a body returns.
+//! into a `&mut Slave` through its [`Handle`] (NULL → fmi2Error), and runs the body under
+//! [`guarded`]: the state-machine check of the export's [`Rule`], `catch_unwind` (a panic
+//! becomes fmi2Fatal and a log line), the log line of a failure with the export's name in
+//! front, and the state the outcome leads to ([`state::after`], the one status-to-state policy).
 //!
 //! The four functions without an instance (fmi2GetTypesPlatform, fmi2GetVersion, fmi2Instantiate,
 //! fmi2FreeInstance) are written out below, with the same catch_unwind where they run code.
 
-use std::ffi::{c_char, c_int, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::description::{GUID, MODEL_IDENTIFIER};
 use super::slave::{LogSink, Slave};
 use super::snapshot::{self, Snapshot};
-use super::state::allowed;
+use super::state::{self, rules, MachineState, Rule};
 use super::status::{Category, Failure, FmiResult, Status};
 use super::types::*;
 
@@ -26,8 +27,9 @@ struct CallbackSink {
 }
 
 impl LogSink for CallbackSink {
-    fn emit(&self, status: Status, category: Category, message: &str) {
-        let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+    fn emit(&self, function: &str, status: Status, category: Category, message: &str) {
+        let line = format!("{function}: {message}").replace('\0', " ");
+        let line = CString::new(line).unwrap_or_default();
         let category = match category {
             Category::Events => c"logEvents",
             Category::StatusWarning => c"logStatusWarning",
@@ -45,10 +47,64 @@ impl LogSink for CallbackSink {
                 status as fmi2StatusRaw,
                 category.as_ptr(),
                 c"%s".as_ptr(),
-                message.as_ptr(),
+                line.as_ptr(),
             )
         }
     }
+}
+
+/// A Rust object the importer holds behind an opaque pointer (in the manner of rustls-ffi's
+/// `Castable`): the only conversions between such a pointer and the object.
+trait Handle: Sized {
+    /// The C API's name for the pointer, for the log.
+    const NAME: &'static str;
+
+    fn into_raw(self) -> *mut c_void {
+        Box::into_raw(Box::new(self)).cast()
+    }
+
+    /// # Safety
+    /// `ptr` is NULL or came from [`Handle::into_raw`] of this type and is not freed, and
+    /// nothing else uses the object while the reference lives.
+    unsafe fn from_raw_mut<'a>(ptr: *mut c_void) -> Option<&'a mut Self> {
+        // SAFETY: by the caller's contract, a non-NULL pointer is a live Box<Self>.
+        unsafe { ptr.cast::<Self>().as_mut() }
+    }
+
+    /// # Safety
+    /// As [`Handle::from_raw_mut`], with no writer while the reference lives.
+    unsafe fn from_raw<'a>(ptr: *const c_void) -> Option<&'a Self> {
+        // SAFETY: by the caller's contract, a non-NULL pointer is a live Box<Self>.
+        unsafe { ptr.cast::<Self>().as_ref() }
+    }
+
+    /// # Safety
+    /// As [`Handle::from_raw_mut`], and the pointer is not used again.
+    unsafe fn free(ptr: *mut c_void) {
+        if !ptr.is_null() {
+            // SAFETY: a live Box<Self>, given up by the caller.
+            drop(unsafe { Box::from_raw(ptr.cast::<Self>()) })
+        }
+    }
+}
+
+impl Handle for Slave {
+    const NAME: &'static str = "fmi2Component";
+}
+
+impl Handle for Snapshot {
+    const NAME: &'static str = "fmi2FMUstate";
+}
+
+/// `try_handle!(ptr => Type)`: the object behind an FMU state handle, or an fmi2Error that
+/// names the NULL (rustls-ffi's `try_ref_from_ptr!`).
+macro_rules! try_handle {
+    ($ptr:expr => $ty:ty) => {
+        // SAFETY: the importer passes NULL or a handle this FMU made and has not freed (FMI
+        // 2.0 API contract), and uses it for nothing else during the call.
+        unsafe { <$ty as Handle>::from_raw($ptr) }
+            .ok_or_else(|| Failure::error(format!("{} is NULL", <$ty as Handle>::NAME)))?
+    };
 }
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
@@ -59,36 +115,46 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// The body of every instance export: see the module documentation.
+/// The body of every instance export: see the module documentation. A NULL instance has no
+/// logger to tell, so it only returns fmi2Error.
 ///
 /// # Safety
 /// `instance` is NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
 unsafe fn guarded(
     instance: fmi2Component,
     function: &'static str,
-    mask: u32,
+    rule: &Rule,
     body: impl FnOnce(&mut Slave) -> FmiResult,
 ) -> fmi2StatusRaw {
-    // SAFETY: by the contract above, a non-NULL pointer is a live Box<Slave> of ours.
-    let Some(slave) = (unsafe { (instance as *mut Slave).as_mut() }) else {
+    // SAFETY: by the contract above; the importer makes no other call on it meanwhile.
+    let Some(slave) = (unsafe { Slave::from_raw_mut(instance) }) else {
         return Status::Error as fmi2StatusRaw;
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        if !slave.state().allows(mask) {
-            return Err(Failure::illegal_call(function, slave.state()));
+        slave.begin_call(function);
+        let before = slave.state();
+        if !before.allows(rule.allowed) {
+            // Refused before the function runs: nothing changes, the state included.
+            let failure = Failure::illegal_call(before);
+            slave.report_failure(&failure);
+            return failure.status;
         }
-        body(slave)
+        let status = match body(slave) {
+            Ok(status) => status,
+            Err(failure) => {
+                slave.report_failure(&failure);
+                failure.status
+            }
+        };
+        slave.set_state(state::after(rule, slave.state(), status));
+        status
     }));
     let status = match outcome {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| slave.report_failure(&failure)));
-            failure.status
-        }
+        Ok(status) => status,
         Err(payload) => {
-            slave.enter_fatal();
+            slave.set_state(MachineState::Fatal);
             let message = format!(
-                "{function}: internal error ({}); the instance can only be freed",
+                "internal error ({}); the instance can only be freed",
                 panic_text(&*payload)
             );
             let _ = catch_unwind(AssertUnwindSafe(|| {
@@ -140,7 +206,7 @@ unsafe fn text(ptr: fmi2String) -> Option<String> {
 }
 
 /// Defines `#[no_mangle] extern "C" fn $name(c: fmi2Component, args…) -> fmi2Status`
-/// whose body runs with `$slave: &mut Slave` under [`guarded`] and `allowed::$name`.
+/// whose body runs with `$slave: &mut Slave` under [`guarded`] and `rules::$name`.
 macro_rules! fmi_export {
     ($name:ident($($arg:ident: $ty:ty),* $(,)?) |$slave:ident| $body:block) => {
         /// FMI 2.0 export; see the standard for the contract on its arguments.
@@ -151,7 +217,7 @@ macro_rules! fmi_export {
         pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2StatusRaw {
             let body = |$slave: &mut Slave| -> FmiResult { $body };
             // SAFETY: `c` is what fmi2Instantiate returned, by the API contract.
-            unsafe { guarded(c, stringify!($name), allowed::$name, body) }
+            unsafe { guarded(c, stringify!($name), &rules::$name, body) }
         }
     };
 }
@@ -180,7 +246,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     let _ = fmu_resource_location;
-    let made = catch_unwind(AssertUnwindSafe(|| -> Option<Box<Slave>> {
+    let made = catch_unwind(AssertUnwindSafe(|| -> Option<Slave> {
         // SAFETY: NULL or a valid struct, by the API contract; it is copied.
         let callbacks = unsafe { functions.as_ref() }.copied()?;
         let logger = callbacks.logger?;
@@ -196,9 +262,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         let refuse = |why: String| {
             sink.emit(
+                "fmi2Instantiate",
                 Status::Error,
                 Category::StatusError,
-                &format!("fmi2Instantiate: {why}"),
+                &why,
             );
             None
         };
@@ -218,13 +285,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ))
             }
         }
-        Some(Box::new(Slave::new(
-            Box::new(sink),
-            logging_on != FMI2_FALSE,
-        )))
+        Some(Slave::new(Box::new(sink), logging_on != FMI2_FALSE))
     }));
     match made {
-        Ok(Some(slave)) => Box::into_raw(slave) as fmi2Component,
+        Ok(Some(slave)) => slave.into_raw(),
         _ => std::ptr::null_mut(),
     }
 }
@@ -233,18 +297,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `c` is NULL or an instance from [`fmi2Instantiate`], not used again afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if !c.is_null() {
-        // SAFETY: a live Box<Slave> of ours, freed exactly once by the API contract.
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(unsafe { Box::from_raw(c as *mut Slave) })
-        }));
-    }
+    // SAFETY: NULL or a live instance of ours, freed exactly once by the API contract.
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe { Slave::free(c) }));
 }
 
 fmi_export!(fmi2SetDebugLogging(logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) |slave| {
     let names: Vec<String> = unsafe { input(categories, n, "categories")? }
         .iter()
-        .map(|&p| unsafe { text(p) }.ok_or_else(|| Failure::error("fmi2SetDebugLogging: a category is NULL")))
+        .map(|&p| unsafe { text(p) }.ok_or_else(|| Failure::error("a category is NULL")))
         .collect::<FmiResult<_>>()?;
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     slave.set_debug_logging(logging_on != FMI2_FALSE, &names)
@@ -280,7 +340,7 @@ fmi_export!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, values: *mut
 fmi_export!(fmi2GetString(vr: *const fmi2ValueReference, n: usize, _values: *mut fmi2String) |_slave| {
     match unsafe { input(vr, n, "vr")? }.first() {
         None => Ok(Status::Ok),
-        Some(r) => Err(Failure::error(format!("fmi2GetString: {r} is not the value reference of a String variable (there are none)"))),
+        Some(r) => Err(Failure::error(format!("{r} is not the value reference of a String variable (there are none)"))),
     }
 });
 
@@ -300,77 +360,99 @@ fmi_export!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, values: *con
 fmi_export!(fmi2SetString(vr: *const fmi2ValueReference, n: usize, _values: *const fmi2String) |_slave| {
     match unsafe { input(vr, n, "vr")? }.first() {
         None => Ok(Status::Ok),
-        Some(r) => Err(Failure::error(format!("fmi2SetString: {r} is not the value reference of a String variable (there are none)"))),
+        Some(r) => Err(Failure::error(format!("{r} is not the value reference of a String variable (there are none)"))),
     }
 });
 
-fmi_export!(fmi2GetFMUstate(state: *mut fmi2FMUstate) |slave| {
-    // SAFETY: a non-NULL pointer to the importer's FMUstate variable.
-    let slot = unsafe { state.as_mut() }.ok_or_else(|| Failure::error("fmi2GetFMUstate: FMUstate pointer is NULL"))?;
-    // SAFETY: a non-NULL *slot is a state this FMU made (standard: pass a previous state to reuse).
-    match unsafe { (*slot as *mut Snapshot).as_mut() } {
-        Some(existing) => slave.snapshot_into(existing),
-        None => *slot = Box::into_raw(Box::new(slave.snapshot())) as fmi2FMUstate,
+/// The importer's FMUstate variable, for the functions that fill or free it.
+///
+/// # Safety
+/// NULL or a pointer to the importer's variable, writable during the call.
+unsafe fn state_slot<'a>(slot: *mut fmi2FMUstate) -> FmiResult<&'a mut fmi2FMUstate> {
+    // SAFETY: by the caller's contract; a one-element array.
+    Ok(&mut unsafe { output(slot, 1, "the FMUstate pointer")? }[0])
+}
+
+/// Puts a state into the importer's variable: into the state it holds, if any (the standard
+/// lets the importer pass a previous state to be reused), or as a new one.
+///
+/// # Safety
+/// `*slot` is NULL or a state this FMU made and has not freed.
+unsafe fn store_state(
+    slot: &mut fmi2FMUstate,
+    fill: impl FnOnce(Option<&mut Snapshot>) -> Option<Snapshot>,
+) {
+    // SAFETY: by the caller's contract; the importer uses the state for nothing else meanwhile.
+    if let Some(new) = fill(unsafe { Snapshot::from_raw_mut(*slot) }) {
+        *slot = new.into_raw();
     }
+}
+
+fmi_export!(fmi2GetFMUstate(state: *mut fmi2FMUstate) |slave| {
+    let slot = unsafe { state_slot(state)? };
+    // SAFETY: the importer's variable holds NULL or one of our states (API contract).
+    unsafe {
+        store_state(slot, |existing| match existing {
+            Some(existing) => {
+                slave.snapshot_into(existing);
+                None
+            }
+            None => Some(slave.snapshot()),
+        })
+    };
     Ok(Status::Ok)
 });
 
 fmi_export!(fmi2SetFMUstate(state: fmi2FMUstate) |slave| {
-    // SAFETY: NULL or a state this FMU made.
-    let snapshot = unsafe { (state as *const Snapshot).as_ref() }.ok_or_else(|| Failure::error("fmi2SetFMUstate: FMUstate is NULL"))?;
-    slave.restore(snapshot)
+    slave.restore(try_handle!(state => Snapshot))
 });
 
 fmi_export!(fmi2FreeFMUstate(state: *mut fmi2FMUstate) |_slave| {
-    // SAFETY: NULL, or a pointer to NULL or to a state this FMU made and has not freed.
-    if let Some(slot) = unsafe { state.as_mut() } {
-        if !slot.is_null() {
-            drop(unsafe { Box::from_raw(*slot as *mut Snapshot) });
-            *slot = std::ptr::null_mut();
-        }
+    // A NULL pointer, or one to NULL, frees nothing (FMI 2.0).
+    if !state.is_null() {
+        let slot = unsafe { state_slot(state)? };
+        // SAFETY: NULL or a state this FMU made and has not freed; the variable is cleared.
+        unsafe { Snapshot::free(std::mem::replace(slot, std::ptr::null_mut())) };
     }
     Ok(Status::Ok)
 });
 
-/// # Safety
-/// NULL or a state this FMU made.
-unsafe fn snapshot_ref<'a>(state: fmi2FMUstate, function: &str) -> FmiResult<&'a Snapshot> {
-    // SAFETY: by the caller's contract.
-    unsafe { (state as *const Snapshot).as_ref() }
-        .ok_or_else(|| Failure::error(format!("{function}: FMUstate is NULL")))
-}
-
 fmi_export!(fmi2SerializedFMUstateSize(state: fmi2FMUstate, size: *mut usize) |_slave| {
-    let bytes = snapshot::serialize(unsafe { snapshot_ref(state, "fmi2SerializedFMUstateSize")? });
+    let bytes = snapshot::serialize(try_handle!(state => Snapshot));
     let size = unsafe { output(size, 1, "size")? };
     size[0] = bytes.len();
     Ok(Status::Ok)
 });
 
 fmi_export!(fmi2SerializeFMUstate(state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) |_slave| {
-    let serialized = snapshot::serialize(unsafe { snapshot_ref(state, "fmi2SerializeFMUstate")? });
+    let serialized = snapshot::serialize(try_handle!(state => Snapshot));
     if size < serialized.len() {
-        return Err(Failure::error(format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}", serialized.len())));
+        return Err(Failure::error(format!("buffer of {size} bytes, the state needs {}", serialized.len())));
     }
-    let target = unsafe { output(bytes as *mut u8, serialized.len(), "serializedState")? };
+    let target = unsafe { output(bytes.cast::<u8>(), serialized.len(), "serializedState")? };
     target.copy_from_slice(&serialized);
     Ok(Status::Ok)
 });
 
 fmi_export!(fmi2DeSerializeFMUstate(bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) |_slave| {
-    let slot = unsafe { state.as_mut() }.ok_or_else(|| Failure::error("fmi2DeSerializeFMUstate: FMUstate pointer is NULL"))?;
-    let buffer = unsafe { input(bytes as *const u8, size, "serializedState")? };
-    let snapshot = snapshot::deserialize(buffer).map_err(|why| Failure::error(format!("fmi2DeSerializeFMUstate: rejected: {why}")))?;
-    // SAFETY: a non-NULL *slot is a state this FMU made; it is overwritten in place.
-    match unsafe { (*slot as *mut Snapshot).as_mut() } {
-        Some(existing) => *existing = snapshot,
-        None => *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate,
-    }
+    let slot = unsafe { state_slot(state)? };
+    let buffer = unsafe { input(bytes.cast::<u8>(), size, "serializedState")? };
+    let snapshot = snapshot::deserialize(buffer).map_err(|why| Failure::error(format!("rejected: {why}")))?;
+    // SAFETY: the importer's variable holds NULL or one of our states (API contract).
+    unsafe {
+        store_state(slot, |existing| match existing {
+            Some(existing) => {
+                *existing = snapshot;
+                None
+            }
+            None => Some(snapshot),
+        })
+    };
     Ok(Status::Ok)
 });
 
 fmi_export!(fmi2GetDirectionalDerivative(_unknown: *const fmi2ValueReference, _nu: usize, _known: *const fmi2ValueReference, _nk: usize, _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real) |_slave| {
-    Err(Failure::unsupported("fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false"))
+    Err(Failure::unsupported("providesDirectionalDerivative is false"))
 });
 
 fmi_export!(fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, values: *const fmi2Real) |slave| {
@@ -379,17 +461,17 @@ fmi_export!(fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, n: usize,
 });
 
 fmi_export!(fmi2GetRealOutputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _values: *mut fmi2Real) |_slave| {
-    Err(Failure::unsupported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0"))
+    Err(Failure::unsupported("maxOutputDerivativeOrder is 0"))
 });
 
 fmi_export!(fmi2DoStep(current: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) |slave| {
     slave.do_step(current, h)
 });
 
+// Its rule allows it in no state (no step is ever pending): the guard refuses it first.
 fmi_export!(
     fmi2CancelStep() | _slave | {
         Err(Failure::unsupported(
-            "fmi2CancelStep",
             "fmi2DoStep always completes synchronously",
         ))
     }
@@ -401,16 +483,16 @@ const PENDING_STATUS: c_int = 1;
 const LAST_SUCCESSFUL_TIME: c_int = 2;
 const TERMINATED: c_int = 3;
 
-fn no_status(function: &str, kind: c_int) -> Failure {
+fn no_status(kind: c_int) -> Failure {
     let why = match kind {
         DO_STEP_STATUS | PENDING_STATUS => "no asynchronous step is ever pending".to_string(),
         _ => format!("status kind {kind} is not provided by this function"),
     };
-    Failure::discard(format!("{function}: {why}"))
+    Failure::discard(why)
 }
 
 fmi_export!(fmi2GetStatus(kind: c_int, _value: *mut fmi2StatusRaw) |_slave| {
-    Err(no_status("fmi2GetStatus", kind))
+    Err(no_status(kind))
 });
 
 fmi_export!(fmi2GetRealStatus(kind: c_int, value: *mut fmi2Real) |slave| {
@@ -420,12 +502,12 @@ fmi_export!(fmi2GetRealStatus(kind: c_int, value: *mut fmi2Real) |slave| {
             value[0] = slave.last_successful_time();
             Ok(Status::Ok)
         }
-        _ => Err(no_status("fmi2GetRealStatus", kind)),
+        _ => Err(no_status(kind)),
     }
 });
 
 fmi_export!(fmi2GetIntegerStatus(kind: c_int, _value: *mut fmi2Integer) |_slave| {
-    Err(no_status("fmi2GetIntegerStatus", kind))
+    Err(no_status(kind))
 });
 
 fmi_export!(fmi2GetBooleanStatus(kind: c_int, value: *mut fmi2Boolean) |_slave| {
@@ -435,10 +517,10 @@ fmi_export!(fmi2GetBooleanStatus(kind: c_int, value: *mut fmi2Boolean) |_slave| 
             value[0] = FMI2_FALSE;
             Ok(Status::Ok)
         }
-        _ => Err(no_status("fmi2GetBooleanStatus", kind)),
+        _ => Err(no_status(kind)),
     }
 });
 
 fmi_export!(fmi2GetStringStatus(kind: c_int, _value: *mut fmi2String) |_slave| {
-    Err(no_status("fmi2GetStringStatus", kind))
+    Err(no_status(kind))
 });

@@ -19,8 +19,10 @@ use crate::physics::{
 pub const PROFILE_POINTS: usize = 41;
 
 /// Where log messages go; the FFI layer implements it with the importer's callback.
+/// Where log messages go; the FFI layer implements it with the importer's callback, and it
+/// writes the function's name in front of every message.
 pub trait LogSink {
-    fn emit(&self, status: Status, category: Category, message: &str);
+    fn emit(&self, function: &str, status: Status, category: Category, message: &str);
 }
 
 /// Which messages pass (fmi2Instantiate's loggingOn, fmi2SetDebugLogging).
@@ -133,6 +135,8 @@ impl Outputs {
 
 pub struct Slave {
     sink: Box<dyn LogSink>,
+    /// The export being run, named in front of its log lines.
+    calling: &'static str,
     filter: LogFilter,
     /// Everything that makes up the instance's evolution: what an FMU state saves.
     core: Snapshot,
@@ -162,6 +166,7 @@ impl Slave {
     pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Slave {
         Slave {
             sink,
+            calling: "fmi2Instantiate",
             filter: LogFilter {
                 debug_logging: logging_on,
                 enabled: [true; 5],
@@ -178,8 +183,17 @@ impl Slave {
 
     pub fn log(&self, status: Status, category: Category, message: &str) {
         if self.filter.passes(category) {
-            self.sink.emit(status, category, message);
+            self.sink.emit(self.calling, status, category, message);
         }
+    }
+
+    /// The export guard's: which export runs now, and the state its outcome leads to.
+    pub fn begin_call(&mut self, function: &'static str) {
+        self.calling = function;
+    }
+
+    pub fn set_state(&mut self, state: MachineState) {
+        self.core.state = state;
     }
 
     /// Logs a failure under its status's category.
@@ -191,11 +205,6 @@ impl Slave {
         );
     }
 
-    /// After a panic or an unrecoverable fault nothing but FreeInstance makes sense.
-    pub fn enter_fatal(&mut self) {
-        self.core.state = MachineState::Fatal;
-    }
-
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult {
         let mut enabled = [categories.is_empty(); 5];
         for name in categories {
@@ -203,7 +212,7 @@ impl Slave {
                 Some(c) => enabled[Category::ALL.iter().position(|x| *x == c).unwrap_or(4)] = true,
                 None => {
                     return Err(Failure::error(format!(
-                        "fmi2SetDebugLogging: unknown log category {name:?}; the categories are {LOG_CATEGORIES:?}"
+                        "unknown log category {name:?}; the categories are {LOG_CATEGORIES:?}"
                     )))
                 }
             }
@@ -218,14 +227,16 @@ impl Slave {
     pub fn setup_experiment(&mut self, start_time_s: f64, stop_time_s: Option<f64>) -> FmiResult {
         if !start_time_s.is_finite() {
             return Err(Failure::error(format!(
-                "fmi2SetupExperiment: startTime = {start_time_s} is not finite"
+                "startTime = {start_time_s} is not finite"
             )));
         }
         if let Some(stop) = stop_time_s {
-            let ordered = stop >= start_time_s; // false for NaN too
+            // An infinite stop would make a state that no FMU state restores (found by the
+            // call_sequence corpus once refusals were checked state by state).
+            let ordered = stop >= start_time_s && stop.is_finite(); // false for NaN too
             if !ordered {
                 return Err(Failure::error(format!(
-                    "fmi2SetupExperiment: stopTime = {stop} must not be before startTime = {start_time_s}"
+                    "stopTime = {stop} must be finite and not before startTime = {start_time_s} (without a stop, pass stopTimeDefined = false)"
                 )));
             }
         }
@@ -235,54 +246,47 @@ impl Slave {
     }
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
-        self.core.state = MachineState::InitializationMode;
         self.log(Status::Ok, Category::Events, "entered initialization mode");
         Ok(Status::Ok)
     }
 
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        const F: &str = "fmi2ExitInitializationMode";
-        let model = self.build_model(F)?;
+        let model = self.build_model()?;
         let excursion = Excursion::of(model.contact());
         // The input `omega` now reads the spin the wheel started at.
         self.core.settings.inputs.wheel_speed_rad_per_s = model.wheel_speed_rad_per_s();
         self.core.model = Some(model);
         self.outputs = None;
-        self.core.state = MachineState::StepComplete;
         self.log(Status::Ok, Category::Events, "initialized; stepping");
         Ok(match excursion {
-            Some(x) => self.warn_excursion(F, &x),
+            Some(x) => self.warn_excursion(&x),
             None => Status::Ok,
         })
     }
 
     /// A contact beyond the validity limits: logged once per excursion, fmi2Warning.
-    fn warn_excursion(&self, function: &str, x: &Excursion) -> Status {
+    fn warn_excursion(&self, x: &Excursion) -> Status {
         let i = self.core.settings.inputs;
         self.log(
             Status::Warning,
             Category::StatusWarning,
             &format!(
-                "{function}: dR = {} m (Eq. 2 at Fz = {} N, pa = {} Pa) exceeds the model's validity limit dR <= {} m ({} x tire.R0); the contact geometry is held at the limit and still carries Fz until the deflection comes back within it",
+                "dR = {} m (Eq. 2 at Fz = {} N, pa = {} Pa) exceeds the model's validity limit dR <= {} m ({} x tire.R0); the contact geometry is held at the limit and still carries Fz until the deflection comes back within it",
                 x.demanded_deflection_m, i.load_n, i.inflation_pa, x.limit_m, MAX_DEFLECTION_RATIO
             ),
         );
         Status::Warning
     }
 
-    fn build_model(&self, function: &str) -> FmiResult<ContactModel> {
+    fn build_model(&self) -> FmiResult<ContactModel> {
         let start = if self.core.settings.steady_start {
             Start::Steady
         } else {
             Start::Undeformed
         };
         let params = self.core.settings.model_params();
-        let blame = |e: ContactError| {
-            Failure::error(format!(
-                "{function}: {} describe no contact: {e}",
-                culprits(&e)
-            ))
-        };
+        let blame =
+            |e: ContactError| Failure::error(format!("{} describe no contact: {e}", culprits(&e)));
         ContactModel::new(params, &self.initial_inputs(&params).map_err(blame)?, start)
             .map_err(blame)
     }
@@ -299,7 +303,6 @@ impl Slave {
     }
 
     pub fn terminate(&mut self) -> FmiResult {
-        self.core.state = MachineState::Terminated;
         self.log(Status::Ok, Category::Events, "terminated");
         Ok(Status::Ok)
     }
@@ -314,7 +317,7 @@ impl Slave {
     /// An output now; during initialization it comes from a model of the current values.
     fn output(&mut self, v: RealVariable) -> FmiResult<Option<f64>> {
         if self.core.model.is_none() {
-            self.core.model = Some(self.build_model("fmi2GetReal")?);
+            self.core.model = Some(self.build_model()?);
         }
         let model = self.core.model.as_ref().expect("built above");
         Ok(self
@@ -325,13 +328,13 @@ impl Slave {
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let info = real_variable(*vr).ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?;
+            let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
             let mut settings = self.core.settings;
             *value = match settings.real_mut(info.variable) {
                 Some(slot) => *slot,
                 None => self
                     .output(info.variable)?
-                    .ok_or_else(|| unknown("fmi2GetReal", "Real", *vr))?,
+                    .ok_or_else(|| unknown("Real", *vr))?,
             };
         }
         Ok(Status::Ok)
@@ -339,8 +342,8 @@ impl Slave {
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let info = integer_variable(*vr)
-                .ok_or_else(|| unknown("fmi2GetInteger", "Integer or Enumeration", *vr))?;
+            let info =
+                integer_variable(*vr).ok_or_else(|| unknown("Integer or Enumeration", *vr))?;
             *value = self.core.settings.integer(info.variable);
         }
         Ok(Status::Ok)
@@ -348,8 +351,7 @@ impl Slave {
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let info =
-                boolean_variable(*vr).ok_or_else(|| unknown("fmi2GetBoolean", "Boolean", *vr))?;
+            let info = boolean_variable(*vr).ok_or_else(|| unknown("Boolean", *vr))?;
             let mut settings = self.core.settings;
             *value = *settings.boolean_mut(info.variable);
         }
@@ -357,7 +359,7 @@ impl Slave {
     }
 
     /// May this variable be set now (FMI 2.0 CS state table)?
-    fn check_settable<V>(&self, function: &str, info: &VariableInfo<V>) -> FmiResult<()> {
+    fn check_settable<V>(&self, info: &VariableInfo<V>) -> FmiResult<()> {
         let allowed = match (info.causality, self.core.state) {
             (Causality::Output, _) => false,
             (Causality::Input, _) => true,
@@ -378,14 +380,11 @@ impl Slave {
                     info.variability, info.causality, self.core.state
                 ),
             };
-            Err(Failure::error(format!(
-                "{function}: cannot set {:?}: {why}",
-                info.name
-            )))
+            Err(Failure::error(format!("cannot set {:?}: {why}", info.name)))
         }
     }
 
-    fn check_value<V>(function: &str, info: &VariableInfo<V>, value: f64) -> FmiResult<()> {
+    fn check_value<V>(info: &VariableInfo<V>, value: f64) -> FmiResult<()> {
         let why = if !value.is_finite() {
             "not a finite number"
         } else if !info.in_range(value) {
@@ -393,8 +392,8 @@ impl Slave {
         } else {
             return Ok(());
         };
-        Err(Failure::error(format!(
-            "{function}: {} = {value} rejected: {why}; valid range {} {}; the value stays unchanged",
+        Err(Failure::discard(format!(
+            "{} = {value} rejected: {why}; valid range {} {}; the value stays unchanged",
             info.name,
             info.range_text(),
             info.unit
@@ -402,19 +401,17 @@ impl Slave {
     }
 
     /// Applies all values to a copy, checks it, then commits: a rejected call changes nothing.
-    fn commit(&mut self, function: &str, candidate: Settings) -> FmiResult {
-        candidate.check_combinations().map_err(|why| {
-            Failure::error(format!("{function}: rejected: {why}; nothing was changed"))
-        })?;
+    fn commit(&mut self, candidate: Settings) -> FmiResult {
+        candidate
+            .check_combinations()
+            .map_err(|why| Failure::discard(format!("rejected: {why}; nothing was changed")))?;
         if let (Some(model), MachineState::StepComplete) =
             (self.core.model.as_mut(), self.core.state)
         {
             if candidate.friction != self.core.settings.friction {
                 model
                     .set_friction(candidate.model_params().friction)
-                    .map_err(|e| {
-                        Failure::error(format!("{function}: rejected: {e}; nothing was changed"))
-                    })?;
+                    .map_err(|e| Failure::discard(format!("rejected: {e}; nothing was changed")))?;
             }
         }
         if candidate != self.core.settings {
@@ -429,16 +426,15 @@ impl Slave {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
-        const F: &str = "fmi2SetReal";
         #[cfg(feature = "panic-probe")]
         if vrs.contains(&PANIC_PROBE_VALUE_REFERENCE) {
             panic!("panic probe: value reference {PANIC_PROBE_VALUE_REFERENCE}");
         }
         let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
-            let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
-            self.check_settable(F, info)?;
-            Self::check_value(F, info, *value)?;
+            let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
+            self.check_settable(info)?;
+            Self::check_value(info, *value)?;
             *candidate
                 .real_mut(info.variable)
                 .expect("settable variables have a slot") = *value;
@@ -447,7 +443,7 @@ impl Slave {
                 candidate.omega_set_at_start = true;
             }
         }
-        self.commit(F, candidate)?;
+        self.commit(candidate)?;
         let integrated = self.core.settings.wheel_mode == selectors::WheelMode::Integrated;
         let omega = real_variable_named(RealVariable::Omega);
         let ignored_omega = integrated
@@ -465,7 +461,7 @@ impl Slave {
             self.log(
                 Status::Warning,
                 Category::StatusWarning,
-                &format!("{F}: omega is only the initial spin of the integrated wheel (wheel.mode = 2); after initialization the unit integrates the spin from Fx, Tb and Td, so the value set has no effect (read omegaWheel for the spin)"),
+                "omega is only the initial spin of the integrated wheel (wheel.mode = 2); after initialization the unit integrates the spin from Fx, Tb and Td, so the value set has no effect (read omegaWheel for the spin)",
             );
             return Ok(Status::Warning);
         }
@@ -480,22 +476,21 @@ impl Slave {
         orders: &[i32],
         values: &[f64],
     ) -> FmiResult {
-        const F: &str = "fmi2SetRealInputDerivatives";
         let mut rates = self.core.input_rates;
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
-            let info = real_variable(*vr).ok_or_else(|| unknown(F, "Real", *vr))?;
+            let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
             let slot = rate_slot(&mut rates, info.variable).ok_or_else(|| {
-                Failure::error(format!("{F}: {} is not a continuous input", info.name))
+                Failure::error(format!("{} is not a continuous input", info.name))
             })?;
             if *order != 1 {
                 return Err(Failure::error(format!(
-                    "{F}: order {order} for {}: only order 1 is supported",
+                    "order {order} for {}: only order 1 is supported",
                     info.name
                 )));
             }
             if !value.is_finite() {
                 return Err(Failure::error(format!(
-                    "{F}: d({})/dt = {value} is not finite; nothing was changed",
+                    "d({})/dt = {value} is not finite; nothing was changed",
                     info.name
                 )));
             }
@@ -506,44 +501,41 @@ impl Slave {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
-        const F: &str = "fmi2SetInteger";
         let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
             let info =
-                integer_variable(*vr).ok_or_else(|| unknown(F, "Integer or Enumeration", *vr))?;
-            self.check_settable(F, info)?;
-            Self::check_value(F, info, *value as f64)?;
+                integer_variable(*vr).ok_or_else(|| unknown("Integer or Enumeration", *vr))?;
+            self.check_settable(info)?;
+            Self::check_value(info, *value as f64)?;
             candidate
                 .set_integer(info.variable, *value)
-                .map_err(|why| Failure::error(format!("{F}: {why}; the value stays unchanged")))?;
+                .map_err(|why| Failure::discard(format!("{why}; the value stays unchanged")))?;
         }
-        self.commit(F, candidate)
+        self.commit(candidate)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
-        const F: &str = "fmi2SetBoolean";
         let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
-            let info = boolean_variable(*vr).ok_or_else(|| unknown(F, "Boolean", *vr))?;
-            self.check_settable(F, info)?;
+            let info = boolean_variable(*vr).ok_or_else(|| unknown("Boolean", *vr))?;
+            self.check_settable(info)?;
             *candidate.boolean_mut(info.variable) = *value;
         }
-        self.commit(F, candidate)
+        self.commit(candidate)
     }
 
     pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> FmiResult {
-        const F: &str = "fmi2DoStep";
         let positive = step_s > 0.0 && step_s.is_finite();
         if !positive || step_s > MAX_STEP_S {
             return Err(Failure::error(format!(
-                "{F}: communicationStepSize = {step_s} s refused: it must be > 0 and at most {MAX_STEP_S} s (the tread is stepped through the whole interval); nothing was changed"
+                "communicationStepSize = {step_s} s refused: it must be > 0 and at most {MAX_STEP_S} s (the tread is stepped through the whole interval); nothing was changed"
             )));
         }
         let tolerance = TIME_TOLERANCE * self.core.time_s.abs().max(1.0) + 1e-6 * step_s;
         let on_time = (communication_point_s - self.core.time_s).abs() <= tolerance; // false for NaN
         if !on_time {
             return Err(Failure::error(format!(
-                "{F}: currentCommunicationPoint = {communication_point_s} s does not match the FMU time {} s",
+                "currentCommunicationPoint = {communication_point_s} s does not match the FMU time {} s",
                 self.core.time_s
             )));
         }
@@ -552,7 +544,7 @@ impl Slave {
         if let Some(stop) = self.core.stop_time_s {
             if end_time > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
-                    "{F}: a step to {end_time} s goes past the defined stopTime {stop} s"
+                    "a step to {end_time} s goes past the defined stopTime {stop} s"
                 )));
             }
         }
@@ -567,8 +559,8 @@ impl Slave {
         {
             let value = *at_end.real_mut(info.variable).expect("inputs have a slot");
             if !value.is_finite() || !info.in_range(value) {
-                return Err(Failure::error(format!(
-                    "{F}: with its derivative, {} would reach {value} {} by the step's end, outside {}; nothing was changed",
+                return Err(Failure::discard(format!(
+                    "with its derivative, {} would reach {value} {} by the step's end, outside {}; nothing was changed",
                     info.name,
                     info.unit,
                     info.range_text()
@@ -580,7 +572,7 @@ impl Slave {
             .core
             .model
             .as_mut()
-            .ok_or_else(|| Failure::error(format!("{F}: no model (not initialized)")))?;
+            .ok_or_else(|| Failure::error("no model (not initialized)"))?;
         if ramped {
             // A held step fails before it changes anything; a ramp may fail inside.
             match self.rollback.as_mut() {
@@ -594,9 +586,8 @@ impl Slave {
                 if let (true, Some(saved)) = (ramped, self.rollback.as_ref()) {
                     model.clone_from(saved);
                 }
-                self.core.state = MachineState::Error;
-                return Err(Failure::error(format!(
-                "{F}: step from {communication_point_s} s rejected: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the state stays at t = {} s",
+                return Err(Failure::discard(format!(
+                "step from {communication_point_s} s not completed: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the instance stays at t = {} s (fmi2LastSuccessfulTime)",
                 start.load_n, start.inflation_pa, start.speed_m_per_s, start.wheel_speed_rad_per_s, start.brake_torque_nm, self.core.time_s
             )));
             }
@@ -609,14 +600,14 @@ impl Slave {
             self.core.input_rates = Inputs::default();
         }
         let mut status = match report.entered_excursion {
-            Some(x) => self.warn_excursion(F, &x),
+            Some(x) => self.warn_excursion(&x),
             None => Status::Ok,
         };
         if untested_step {
             self.log(
                 Status::Warning,
                 Category::StatusWarning,
-                &format!("{F}: communicationStepSize = {step_s} s is outside [{MIN_TESTED_STEP_S:e} s, {MAX_TESTED_STEP_S} s], the range the unit is tested for; stepped, but check the results"),
+                &format!("communicationStepSize = {step_s} s is outside [{MIN_TESTED_STEP_S:e} s, {MAX_TESTED_STEP_S} s], the range the unit is tested for; stepped, but check the results"),
             );
             status = Status::Warning;
         }
@@ -673,9 +664,9 @@ fn real_variable_named(v: RealVariable) -> &'static VariableInfo<RealVariable> {
         .expect("every RealVariable comes from the description")
 }
 
-fn unknown(function: &str, kind: &str, vr: u32) -> Failure {
+fn unknown(kind: &str, vr: u32) -> Failure {
     Failure::error(format!(
-        "{function}: {vr} is not the value reference of a {kind} variable"
+        "{vr} is not the value reference of a {kind} variable"
     ))
 }
 

@@ -39,10 +39,41 @@ impl MachineState {
     }
 }
 
-/// The states in which each function may be called (FMI 2.0, section 4.2.4).
+/// What a call does to the state machine (FMI 2.0, section 4.2.4, and the policy below).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rule {
+    /// The states in which the function may be called, one bit per state.
+    pub allowed: u32,
+    /// The state after fmi2OK or fmi2Warning; None keeps the state the body left (fmi2Reset
+    /// and fmi2SetFMUstate take the state of what they restore).
+    pub after_success: Option<MachineState>,
+    /// The state after fmi2Discard; None keeps the state.
+    pub after_discard: Option<MachineState>,
+}
+
+/// The status-to-state policy (`now` is the state the body left), applied by the export guard and nowhere else:
+/// - an illegal call sequence is refused before the function runs: fmi2Error, no change at all;
+/// - fmi2OK / fmi2Warning: the function's `after_success`;
+/// - fmi2Discard: `after_discard`; only fmi2DoStep moves (to StepFailed, with the time at the
+///   last completed step), a refused Set* value or an unavailable status keeps the state;
+/// - fmi2Error: the error state; the data are as before the call, so fmi2SetFMUstate or
+///   fmi2Reset continue from there;
+/// - fmi2Fatal (a caught panic): the fatal state, which only fmi2FreeInstance leaves.
+pub fn after(rule: &Rule, now: MachineState, status: super::status::Status) -> MachineState {
+    use super::status::Status;
+    match status {
+        Status::Ok | Status::Warning => rule.after_success.unwrap_or(now),
+        Status::Discard => rule.after_discard.unwrap_or(now),
+        Status::Error => MachineState::Error,
+        Status::Fatal => MachineState::Fatal,
+    }
+}
+
+/// One [`Rule`] per export; the macro of the FFI layer finds it by the export's name.
 #[allow(non_upper_case_globals)]
-pub mod allowed {
-    use super::MachineState::*;
+pub mod rules {
+    use super::MachineState::{self, *};
+    use super::Rule;
 
     const INSTANTIATED: u32 = Instantiated.bit();
     const INIT: u32 = InitializationMode.bit();
@@ -54,38 +85,64 @@ pub mod allowed {
     /// Every state but fatal.
     const ANY: u32 =
         INSTANTIATED | INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
+    const GETS: u32 = INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
+    const SETS: u32 = INSTANTIATED | INIT | STEP_COMPLETE;
+    const STATUS: u32 = STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED;
 
-    pub const fmi2SetDebugLogging: u32 = ANY;
-    pub const fmi2SetupExperiment: u32 = INSTANTIATED;
-    pub const fmi2EnterInitializationMode: u32 = INSTANTIATED;
-    pub const fmi2ExitInitializationMode: u32 = INIT;
-    pub const fmi2Terminate: u32 = STEP_COMPLETE | STEP_FAILED;
-    pub const fmi2Reset: u32 = ANY;
-    pub const fmi2GetReal: u32 =
-        INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
-    pub const fmi2GetInteger: u32 = fmi2GetReal;
-    pub const fmi2GetBoolean: u32 = fmi2GetReal;
-    pub const fmi2GetString: u32 = fmi2GetReal;
-    pub const fmi2SetReal: u32 = INSTANTIATED | INIT | STEP_COMPLETE;
-    pub const fmi2SetInteger: u32 = fmi2SetReal;
-    pub const fmi2SetBoolean: u32 = fmi2SetReal;
-    pub const fmi2SetString: u32 = fmi2SetReal;
-    pub const fmi2GetFMUstate: u32 = ANY;
-    pub const fmi2SetFMUstate: u32 = ANY;
-    pub const fmi2FreeFMUstate: u32 = ANY;
-    pub const fmi2SerializedFMUstateSize: u32 = ANY;
-    pub const fmi2SerializeFMUstate: u32 = ANY;
-    pub const fmi2DeSerializeFMUstate: u32 = ANY;
-    pub const fmi2GetDirectionalDerivative: u32 =
-        INIT | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
-    pub const fmi2SetRealInputDerivatives: u32 = INSTANTIATED | INIT | STEP_COMPLETE;
-    pub const fmi2GetRealOutputDerivatives: u32 =
-        STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
-    pub const fmi2DoStep: u32 = STEP_COMPLETE;
-    pub const fmi2CancelStep: u32 = STEP_COMPLETE;
-    pub const fmi2GetStatus: u32 = STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED;
-    pub const fmi2GetRealStatus: u32 = fmi2GetStatus;
-    pub const fmi2GetIntegerStatus: u32 = fmi2GetStatus;
-    pub const fmi2GetBooleanStatus: u32 = fmi2GetStatus;
-    pub const fmi2GetStringStatus: u32 = fmi2GetStatus;
+    /// A call that leaves the state where it is when it succeeds.
+    const fn stays(allowed: u32) -> Rule {
+        Rule {
+            allowed,
+            after_success: None,
+            after_discard: None,
+        }
+    }
+
+    const fn enters(allowed: u32, state: MachineState) -> Rule {
+        Rule {
+            allowed,
+            after_success: Some(state),
+            after_discard: None,
+        }
+    }
+
+    pub const fmi2SetDebugLogging: Rule = stays(ANY);
+    pub const fmi2SetupExperiment: Rule = stays(INSTANTIATED);
+    pub const fmi2EnterInitializationMode: Rule = enters(INSTANTIATED, InitializationMode);
+    pub const fmi2ExitInitializationMode: Rule = enters(INIT, StepComplete);
+    pub const fmi2Terminate: Rule = enters(STEP_COMPLETE | STEP_FAILED, Terminated);
+    pub const fmi2Reset: Rule = enters(ANY, Instantiated);
+    pub const fmi2GetReal: Rule = stays(GETS);
+    pub const fmi2GetInteger: Rule = stays(GETS);
+    pub const fmi2GetBoolean: Rule = stays(GETS);
+    pub const fmi2GetString: Rule = stays(GETS);
+    pub const fmi2SetReal: Rule = stays(SETS);
+    pub const fmi2SetInteger: Rule = stays(SETS);
+    pub const fmi2SetBoolean: Rule = stays(SETS);
+    pub const fmi2SetString: Rule = stays(SETS);
+    pub const fmi2GetFMUstate: Rule = stays(ANY);
+    /// The state restored is the snapshot's.
+    pub const fmi2SetFMUstate: Rule = stays(ANY);
+    pub const fmi2FreeFMUstate: Rule = stays(ANY);
+    pub const fmi2SerializedFMUstateSize: Rule = stays(ANY);
+    pub const fmi2SerializeFMUstate: Rule = stays(ANY);
+    pub const fmi2DeSerializeFMUstate: Rule = stays(ANY);
+    pub const fmi2GetDirectionalDerivative: Rule = stays(GETS);
+    pub const fmi2SetRealInputDerivatives: Rule = stays(SETS);
+    pub const fmi2GetRealOutputDerivatives: Rule =
+        stays(STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR);
+    /// A step that could not be completed is rolled back and discarded: StepFailed.
+    pub const fmi2DoStep: Rule = Rule {
+        allowed: STEP_COMPLETE,
+        after_success: Some(StepComplete),
+        after_discard: Some(StepFailed),
+    };
+    /// Legal only while a step is pending, and none ever is (canRunAsynchronuously is false):
+    /// an illegal call in every state, so StepCanceled is never entered.
+    pub const fmi2CancelStep: Rule = stays(0);
+    pub const fmi2GetStatus: Rule = stays(STATUS);
+    pub const fmi2GetRealStatus: Rule = stays(STATUS);
+    pub const fmi2GetIntegerStatus: Rule = stays(STATUS);
+    pub const fmi2GetBooleanStatus: Rule = stays(STATUS);
+    pub const fmi2GetStringStatus: Rule = stays(STATUS);
 }

@@ -70,6 +70,8 @@ impl Failure {
         }
     }
 
+    /// fmi2Discard: a value refused by a setter or a step not completed (see
+    /// [`super::state::after`] for what each means to the state).
     pub fn discard(message: impl Into<String>) -> Failure {
         Failure {
             status: Status::Discard,
@@ -77,14 +79,14 @@ impl Failure {
         }
     }
 
-    pub fn illegal_call(function: &str, state: MachineState) -> Failure {
+    pub fn illegal_call(state: MachineState) -> Failure {
         Failure::error(format!(
-            "{function}: illegal call sequence (not allowed in state {state:?})"
+            "illegal call sequence (not allowed in state {state:?})"
         ))
     }
 
-    pub fn unsupported(function: &str, why: &str) -> Failure {
-        Failure::error(format!("{function}: not supported by BrakeContact: {why}"))
+    pub fn unsupported(why: &str) -> Failure {
+        Failure::error(format!("not supported by BrakeContact: {why}"))
     }
 }
 

@@ -740,14 +740,17 @@ impl ContactModel {
         // would make the march's slot time infinite).
         const LONGEST_SLOT_S: f64 = 1e9;
         if slots_per_s * LONGEST_SLOT_S > 1.0 {
-            let max_substep = self.max_substep(&contact, false);
+            // The march holds the spin, so an integrated wheel's torsional mode sets no substep
+            // here: its steady state is the prescribed wheel's at the same spin. (With that
+            // limit, a crawling wheel's slot of minutes took millions of substeps: the fuzzer's
+            // state_payload timeout.)
             self.tread.march_steady(
                 &contact,
                 p.kinematics,
                 &law,
                 speed,
                 slots_per_s,
-                max_substep,
+                f64::INFINITY,
             );
         } else {
             self.tread.fill_locked(&contact, p.kinematics, &law, speed);
@@ -910,6 +913,27 @@ impl ContactModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_integrated_wheel_starts_from_the_steady_state_a_prescribed_one_has_at_its_spin() {
+        let prescribed = ModelParams::default();
+        let mut integrated = prescribed;
+        integrated.wheel.mode = WheelMode::Integrated;
+        // Table 6, and the fuzzer's crawl (a slot of minutes on a contact at the limit).
+        let table6 = Inputs::table6(&prescribed.tire);
+        let crawl = Inputs {
+            inflation_pa: 0.2877,
+            speed_m_per_s: 7.556e-5,
+            wheel_speed_rad_per_s: 3.184e-4,
+            ..table6
+        };
+        for inputs in [table6, crawl] {
+            let a = ContactModel::new(prescribed, &inputs, Start::Steady).unwrap();
+            let b = ContactModel::new(integrated, &inputs, Start::Steady).unwrap();
+            assert_eq!(a.tread().elements(), b.tread().elements());
+            assert!(a.longitudinal_force_n().is_finite());
+        }
+    }
 
     #[test]
     fn table6_omega_gives_fifteen_percent_centre_slip() {

@@ -283,6 +283,38 @@ impl<'a> Instance<'a> {
     pub fn step(&self, t: f64, h: f64) -> c_int {
         unsafe { (self.api.fmi2DoStep)(self.c, t, h, 1) }
     }
+
+    /// The machine state as the FMU names it. fmi2CancelStep is an illegal call in every
+    /// state (no step is ever pending), and an illegal call changes nothing; its log line,
+    /// which names the state, is taken off the log again.
+    pub fn machine_state(&self) -> String {
+        assert_eq!(unsafe { (self.api.fmi2CancelStep)(self.c) }, 3);
+        let (_, _, line) = self.log.lines.lock().unwrap().pop().expect("a log line");
+        let key = "not allowed in state ";
+        let start = line.find(key).unwrap_or_else(|| panic!("{line}")) + key.len();
+        line[start..].trim_end_matches(')').to_string()
+    }
+
+    /// fmi2GetFMUstate into a new state (the caller frees it with [`Instance::free_state`]).
+    pub fn save(&self) -> *mut c_void {
+        let mut state = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { (self.api.fmi2GetFMUstate)(self.c, &mut state) },
+            OK
+        );
+        state
+    }
+
+    pub fn restore(&self, state: *mut c_void) -> c_int {
+        unsafe { (self.api.fmi2SetFMUstate)(self.c, state) }
+    }
+
+    pub fn free_state(&self, mut state: *mut c_void) {
+        assert_eq!(
+            unsafe { (self.api.fmi2FreeFMUstate)(self.c, &mut state) },
+            OK
+        );
+    }
 }
 
 impl Drop for Instance<'_> {

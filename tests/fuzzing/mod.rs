@@ -7,7 +7,8 @@
 //! - no panic crosses the boundary: no export returns fmi2Fatal (a caught panic does);
 //! - statuses are the standard's: fmi2OK, fmi2Warning, fmi2Discard or fmi2Error, never fmi2Pending;
 //! - no NaN out: a successful fmi2GetReal writes finite values only;
-//! - a refused setter changes nothing: the instance serializes to the same bytes before and after.
+//! - a refused setter changes nothing: fmi2Discard leaves the instance as it was, fmi2Error
+//!   changes only the machine state, to the error state (the policy of `fmi::state::after`).
 #![allow(dead_code, clippy::missing_safety_doc)]
 
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -15,9 +16,11 @@ use std::ffi::{c_char, c_int, c_void, CString};
 use brake_contact::fmi::description::{BOOLEAN_VARIABLES, GUID, INTEGER_VARIABLES, REAL_VARIABLES};
 use brake_contact::fmi::ffi::*;
 use brake_contact::fmi::snapshot;
+use brake_contact::fmi::state::MachineState;
 use brake_contact::fmi::types::*;
 
 const OK: c_int = 0;
+const DISCARD: c_int = 2;
 const ERROR: c_int = 3;
 
 /// Reads the fuzzer's bytes as a sequence of choices; zeros once they run out.
@@ -252,13 +255,30 @@ pub fn one_setter(c: fmi2Component, b: &mut Bytes) {
     if trace() {
         eprintln!("  setter refs {refs:?}: status {status}");
     }
-    if status == ERROR {
-        assert_eq!(
-            fingerprint(c),
-            before,
-            "a refused setter changed the instance"
-        );
+    refusal_changed_nothing(status, before.as_deref(), fingerprint(c).as_deref());
+}
+
+/// The status-to-state policy for a refused call: fmi2Discard changes nothing at all;
+/// fmi2Error changes nothing but the state, which is the error state unless the call was
+/// refused as out of sequence (then the state is kept too).
+fn refusal_changed_nothing(status: c_int, before: Option<&[u8]>, after: Option<&[u8]>) {
+    if status != ERROR && status != DISCARD {
+        return;
     }
+    let (Some(before), Some(after)) = (before, after) else {
+        return;
+    };
+    let before = snapshot::deserialize(before).expect("our own state reads back");
+    let mut after = snapshot::deserialize(after).expect("our own state reads back");
+    if status == ERROR {
+        assert!(
+            after.state == MachineState::Error || after.state == before.state,
+            "fmi2Error left state {:?}",
+            after.state
+        );
+        after.state = before.state;
+    }
+    assert!(after == before, "a refused setter changed the instance");
 }
 
 /// Reads every Real output and checks it is finite when the call succeeds.
@@ -434,7 +454,7 @@ pub fn call_sequence(data: &[u8]) {
                 ),
                 1 => fmi2EnterInitializationMode(c),
                 2 => fmi2ExitInitializationMode(c),
-                3 | 4 | 5 => {
+                3..=5 => {
                     // Long steps cost their simulated time: once an input has stepped 2 s,
                     // further steps are 1 ms, so that an execution stays short.
                     let drawn = b.f64();

@@ -177,11 +177,14 @@ def test_a_step_longer_than_ten_seconds_is_refused_and_nothing_changes(fmu_path)
     with TireFMU(fmu_path) as tire:
         tire.step(1e-3)
         before = tire.get("Fx", "omegaWheel")
+        saved = tire.save()
         with pytest.raises(FMICallException):
             tire.fmu.doStep(currentCommunicationPoint=tire.time, communicationStepSize=1e300)
         assert any("at most 10 s" in m for s, _, m in tire.messages if s == 3)
         assert tire.get("Fx", "omegaWheel") == before
+        tire.restore(saved)  # fmi2Error left the error state
         assert tire.step(1e-3) == 0, "the instance goes on"
+        tire.forget(saved)
 
 
 def test_an_input_derivative_that_would_leave_the_declared_range_is_refused(fmu_path):
@@ -190,10 +193,15 @@ def test_an_input_derivative_that_would_leave_the_declared_range_is_refused(fmu_
     with TireFMU(fmu_path) as tire:
         tire.step(1e-3)
         before = tire.get("Fx", "Fz")
+        saved = tire.save()
         tire.fmu.setRealInputDerivatives([tire.vr("Fz")], [1], [2e9])  # 2e6 N after 1 ms: max is 1e6
         with pytest.raises(FMICallException):
             tire.fmu.doStep(currentCommunicationPoint=tire.time, communicationStepSize=1e-3)
-        assert any("Fz would reach" in m and "[-1000000, 1000000]" in m for s, _, m in tire.messages if s == 3), tire.messages
+        # fmi2Discard: the step is not taken (StepFailed, at the last completed step).
+        assert any("Fz would reach" in m and "[-1000000, 1000000]" in m for s, _, m in tire.messages if s == 2), tire.messages
         assert tire.get("Fx", "Fz") == before
+        assert tire.fmu.getRealStatus(2) == pytest.approx(1e-3)  # fmi2LastSuccessfulTime
+        tire.restore(saved)
+        tire.forget(saved)
         tire.fmu.setRealInputDerivatives([tire.vr("Fz")], [1], [1e5])
         assert tire.step(1e-3) == 0 and tire.get("Fz") == pytest.approx(3100.0)

@@ -85,9 +85,17 @@ def test_illegal_call_raises(fmu_path):
     tire = TireFMU(fmu_path)
     with pytest.raises(FMICallException):
         tire.fmu.enterInitializationMode()
-    assert any("illegal call sequence" in m for _, _, m in tire.messages)
+    assert any("fmi2EnterInitializationMode: illegal call sequence" in m for _, _, m in tire.messages)
+    tire.step(1e-3)  # an illegal call changes nothing
+    saved = tire.save()
     with pytest.raises(FMICallException):
-        tire.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=-1.0)
+        tire.fmu.doStep(currentCommunicationPoint=tire.time, communicationStepSize=-1.0)
+    with pytest.raises(FMICallException):
+        tire.step(1e-3)  # a bad step size is fmi2Error: the error state
+    assert any("not allowed in state Error" in m for _, _, m in tire.messages)
+    tire.restore(saved)
+    assert tire.step(1e-3) == 0
+    tire.forget(saved)
     tire.close()
 
 

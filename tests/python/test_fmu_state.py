@@ -103,11 +103,15 @@ def test_corrupted_buffers_are_rejected_and_nothing_is_lost(fmu_path, case):
     with TireFMU(fmu_path, name="victim") as tire, TireFMU(fmu_path, name="control") as control:
         run(tire, 0, 10)
         run(control, 0, 10)
+        saved = tire.save()
         tire.messages.clear()
         with pytest.raises(FMICallException):
             tire.fmu.deSerializeFMUstate(buffer)
         assert any(reason in m for _, _, m in tire.messages), tire.messages
-        # The instance is untouched and keeps working.
+        # fmi2Error: the error state, with the data untouched; a state taken before goes on.
+        assert tire.get(*OUTPUTS) == control.get(*OUTPUTS)
+        tire.restore(saved)
+        tire.forget(saved)
         assert run(tire, 10, 20) == run(control, 10, 20)
 
 
@@ -177,13 +181,14 @@ def test_input_derivatives_follow_a_ramp_better_than_holding(fmu_path):
 
 def test_input_derivatives_reject_what_they_cannot_do(fmu_path):
     with TireFMU(fmu_path) as tire:
-        with pytest.raises(FMICallException):
-            tire.fmu.setRealInputDerivatives([tire.vr("Tb")], [2], [1.0])
-        with pytest.raises(FMICallException):
-            tire.fmu.setRealInputDerivatives([tire.vr("tire.R0")], [1], [1.0])
-        with pytest.raises(FMICallException):
-            tire.fmu.setRealInputDerivatives([tire.vr("Fx")], [1], [1.0])
-        assert any("only order 1" in m for _, _, m in tire.messages)
+        saved = tire.save()
+        for vr, order, why in [("Tb", 2, "only order 1"), ("tire.R0", 1, "not a continuous input"), ("Fx", 1, "not a continuous input")]:
+            tire.messages.clear()
+            with pytest.raises(FMICallException):
+                tire.fmu.setRealInputDerivatives([tire.vr(vr)], [order], [1.0])
+            assert any(why in m for _, _, m in tire.messages), tire.messages
+            tire.restore(saved)  # fmi2Error: the error state, left by the state taken before
+        tire.forget(saved)
         tire.step(1e-3)
 
 

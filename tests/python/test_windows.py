@@ -85,5 +85,6 @@ def test_windows_under_wine_gives_the_linux_bits(unpacked, fmu_path):
     lines = dict(line.rsplit(" ", 1) for line in linux.splitlines() if line.count(" ") >= 1)
     for name in ("Fx", "omegaWheel"):
         assert lines[f"run 119 {name}"] == lines[f"restored 119 {name}"] == lines[f"deserialized 119 {name}"]
-    assert lines["nan status"] == lines["huge status"] == lines["truncated status"] == "3"
+    assert lines["truncated status"] == lines["selector 3 status"] == "3"  # fmi2Error
+    assert lines["nan status"] == lines["huge status"] == "2"  # fmi2Discard
     assert lines["Fz before"] == lines["Fz after"]

@@ -52,6 +52,7 @@ API(int, fmi2SetupExperiment, (component_t, int, double, double, int, double));
 API(int, fmi2EnterInitializationMode, (component_t));
 API(int, fmi2ExitInitializationMode, (component_t));
 API(int, fmi2Terminate, (component_t));
+API(int, fmi2Reset, (component_t));
 API(int, fmi2DoStep, (component_t, double, double, int));
 API(int, fmi2GetReal, (component_t, const vr_t *, size_t, double *));
 API(int, fmi2SetReal, (component_t, const vr_t *, size_t, const double *));
@@ -129,7 +130,7 @@ int main(int argc, char **argv) {
     if (!lib) { printf("FAIL load %s: error %ld\n", argv[1], load_error()); return 1; }
 #define LOAD(name) do { *(void **)&name = symbol(lib, #name); if (!name) { printf("FAIL symbol %s\n", #name); return 1; } } while (0)
     LOAD(fmi2Instantiate); LOAD(fmi2FreeInstance); LOAD(fmi2SetupExperiment);
-    LOAD(fmi2EnterInitializationMode); LOAD(fmi2ExitInitializationMode); LOAD(fmi2Terminate);
+    LOAD(fmi2EnterInitializationMode); LOAD(fmi2ExitInitializationMode); LOAD(fmi2Terminate); LOAD(fmi2Reset);
     LOAD(fmi2DoStep); LOAD(fmi2GetReal); LOAD(fmi2SetReal); LOAD(fmi2SetInteger);
     LOAD(fmi2GetFMUstate); LOAD(fmi2SetFMUstate); LOAD(fmi2FreeFMUstate);
     LOAD(fmi2SerializedFMUstateSize); LOAD(fmi2SerializeFMUstate); LOAD(fmi2DeSerializeFMUstate);
@@ -174,10 +175,12 @@ int main(int argc, char **argv) {
     /* A truncated buffer is refused. */
     void *broken = NULL;
     printf("truncated status %d\n", fmi2DeSerializeFMUstate(c, buffer, size / 2, &broken));
+    /* That fmi2Error left the error state: the state taken before brings the instance back. */
+    expect(fmi2SetFMUstate(c, state), 0, "fmi2SetFMUstate (after the refused buffer)");
     free(buffer);
     expect(fmi2FreeFMUstate(c, &state), 0, "fmi2FreeFMUstate");
 
-    /* Bad values are refused and change nothing. */
+    /* Bad values are refused (fmi2Discard) and change nothing. */
     vr_t fz = vr("Fz");
     double before = 0.0, after = 0.0, nan = strtod("nan", NULL), huge = 1e300;
     expect(fmi2GetReal(c, &fz, 1, &before), 0, "get Fz");
@@ -188,8 +191,9 @@ int main(int argc, char **argv) {
     print_real("Fz after", after);
     vr_t mode = vr("wheel.mode");
     int three = 3;
+    /* wheel.mode is fixed after initialization: fmi2Error, the error state, which Reset leaves. */
     printf("selector 3 status %d\n", fmi2SetInteger(c, &mode, 1, &three));
-    expect(fmi2Terminate(c), 0, "fmi2Terminate");
+    expect(fmi2Reset(c), 0, "fmi2Reset");
     fmi2FreeInstance(c);
     printf("log lines %d\n", log_lines);
     printf("done\n");
