@@ -168,25 +168,26 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     {
         return Err("inconsistent state: a time or an input derivative is not finite".into());
     }
-    let model = wire
-        .model
-        .map(ContactModel::from_state)
-        .transpose()
-        .map_err(|e| format!("inconsistent contact state: {e}"))?;
-    if let Some(m) = &model {
-        // The model is made from the settings: its parameters must be theirs, and its inputs
-        // (those of the last step) within the declared ranges too.
+    // The model is made from the settings: its parameters must be theirs, and its inputs
+    // (those of the last step) within the declared ranges too. Both are checked before the
+    // model is built, so that it is built from declared values only.
+    if let Some(m) = &wire.model {
         let settings = wire.settings;
-        if m.params().on_road(&settings.inputs) != settings.model_params() {
+        if m.params.on_road(&settings.inputs) != settings.model_params() {
             return Err(
                 "inconsistent state: the contact model's parameters are not the settings'".into(),
             );
         }
         let mut last = settings;
-        last.inputs = m.state().inputs;
+        last.inputs = m.inputs;
         last.check_all()
             .map_err(|e| format!("inconsistent contact state: {e}"))?;
     }
+    let model = wire
+        .model
+        .map(ContactModel::from_state)
+        .transpose()
+        .map_err(|e| format!("inconsistent contact state: {e}"))?;
     Ok(Snapshot {
         state,
         settings: wire.settings,

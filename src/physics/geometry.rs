@@ -175,6 +175,14 @@ impl Contact {
         }
         let pressure =
             PressureProfile::new(shape, load_n, geometric_length_m, tire.contact_width_m);
+        // A denormal width passes "positive" but gives an infinite pressure (found by the
+        // fuzzer in a restored state's constants).
+        if !pressure.parabola_peak_pa.is_finite() {
+            return Err(ContactError::NonFinite {
+                quantity: "contact pressure (Fz over tire.wc and the contact length)",
+                value: pressure.parabola_peak_pa,
+            });
+        }
         let a = pressure.half_length_m;
         Ok(Contact {
             load_n,
@@ -281,6 +289,19 @@ mod tests {
             tire.contact_length_m(tire.free_radius_m),
             Err(ContactError::DeflectionExceedsRadius { .. })
         ));
+    }
+
+    #[test]
+    fn a_width_too_small_for_a_finite_pressure_is_an_error() {
+        let tire = TireParams {
+            contact_width_m: 9.6e-316,
+            ..TireParams::default()
+        };
+        let made = Contact::new(&tire, PressureShape::Parabolic, 3000.0, 2e5);
+        assert!(
+            matches!(made, Err(ContactError::NonFinite { .. })),
+            "{made:?}"
+        );
     }
 
     #[test]
