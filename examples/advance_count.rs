@@ -1,15 +1,40 @@
-//! Instruction counts for `valgrind --tool=callgrind`: 1000 × advance(1 ms) at V = 30 m/s.
+//! Instruction counts for `valgrind --tool=callgrind` (`cargo xtask bench` runs it):
+//! 1000 × advance(1 ms) at V = 30 m/s, N = 40, with held inputs on a prescribed wheel
+//! (`held`, the default) or the benchmarks' ABS-like inputs on an integrated wheel (`abs`).
+#[path = "../benches/workload/mod.rs"]
+mod workload;
+
 use brake_contact::physics::*;
+use workload::{AbsLike, HELD_SLIP, STEP_S};
+
 fn main() {
-    let p = ModelParams::default();
+    let abs = std::env::args().nth(1).as_deref() == Some("abs");
+    let mut p = ModelParams::default();
+    if abs {
+        p.wheel.mode = WheelMode::Integrated;
+    }
+    let table6 = Inputs::table6(&p.tire);
+    let c = Contact::new(&p.tire, p.pressure, table6.load_n, table6.inflation_pa).unwrap();
+    let slip = if abs { 0.0 } else { HELD_SLIP };
     let base = Inputs {
         speed_m_per_s: 30.0,
-        wheel_speed_rad_per_s: 0.9 * 30.0 / 0.2596,
-        ..Inputs::table6(&p.tire)
+        wheel_speed_rad_per_s: (1.0 - slip) * 30.0 / c.free_rolling_radius_m,
+        ..table6
     };
     let mut m = ContactModel::new(p, &base, Start::Steady).unwrap();
+    let mut brake = AbsLike::new();
     for _ in 0..1000 {
-        m.advance(1e-3, &base).unwrap();
+        let inputs = if abs {
+            let (load_n, brake_torque_nm) = brake.next(m.report().slip);
+            Inputs {
+                load_n,
+                brake_torque_nm,
+                ..base
+            }
+        } else {
+            base
+        };
+        m.advance(STEP_S, &inputs).unwrap();
     }
     println!("{}", m.report().longitudinal_force_n);
 }

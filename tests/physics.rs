@@ -712,3 +712,44 @@ fn a_long_held_step_skips_the_repeating_slots_and_lands_where_short_steps_do() {
     let (a, b) = (long.longitudinal_force_n(), short.longitudinal_force_n());
     assert!((a - b).abs() <= 1e-6 * b.abs(), "{a} vs {b}");
 }
+
+/// An integrated wheel's substep is set by its torsional mode on the tread, not capped at
+/// 0.1 ms: the spin through a brake applied at once, stepped at 1 ms, follows the one stepped
+/// at 20 µs (finer than any substep) within 0.1 % of the free-rolling spin, sample by sample
+/// (0.008 % here).
+#[test]
+fn integrated_wheel_transient_at_1_ms_follows_20_us_steps() {
+    let (mut p, base) = table6();
+    p.wheel.mode = WheelMode::Integrated;
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let mut worst = 0.0f64;
+    for v in [10.0, 30.0] {
+        let free = v / c.free_rolling_radius_m;
+        let start = Inputs {
+            speed_m_per_s: v,
+            wheel_speed_rad_per_s: free,
+            ..base
+        };
+        for torque in [300.0, 700.0] {
+            let braked = Inputs {
+                brake_torque_nm: torque,
+                ..start
+            };
+            let mut coarse = ContactModel::new(p, &start, Start::Steady).unwrap();
+            let mut fine = coarse.clone();
+            for _ in 0..200 {
+                coarse.advance(1e-3, &braked).unwrap();
+                for _ in 0..50 {
+                    fine.advance(20e-6, &braked).unwrap();
+                }
+                let apart = (coarse.wheel_speed_rad_per_s() - fine.wheel_speed_rad_per_s()).abs();
+                worst = worst.max(apart / free);
+            }
+        }
+    }
+    println!(
+        "integrated wheel, 1 ms vs 20 µs steps: worst {:.4} % of the free-rolling spin",
+        100.0 * worst
+    );
+    assert!(worst < 0.001, "{worst}");
+}

@@ -63,7 +63,10 @@ impl LowSpeedDamping {
 pub const DEFAULT_ELEMENT_COUNT: usize = 40;
 /// Pressure limit of the limited shape when it is chosen without one [Pa].
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
-/// Longest substep of an integrated wheel or a ramped input [s].
+/// Longest substep of a ramped input [s]: the ramp needs time resolution. (An integrated wheel
+/// with held inputs takes the substep its torsional mode allows: a 0.1 ms cap there cost the
+/// ABS-like step at low speed up to three times the substeps and moved stop distances by
+/// under 0.1 %.)
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
 const SUBSTEPS_PER_RADIAN: f64 = 5.0;
@@ -703,7 +706,8 @@ impl ContactModel {
     }
 
     /// The longest substep: element moves are limited to one slot anyway; inputs that ramp
-    /// need time resolution, and an integrated wheel needs it for its torsional mode.
+    /// need time resolution, and an integrated wheel's torsional mode on the sticking tread
+    /// needs SUBSTEPS_PER_RADIAN substeps per radian to stay stable.
     fn max_substep(&self, contact: &Contact, ramped: bool) -> f64 {
         let p = &self.params;
         match (p.wheel.mode, contact.is_loaded()) {
@@ -718,7 +722,12 @@ impl ContactModel {
                     * h
                     * h;
                 let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
-                MAX_SUBSTEP_S.min(1.0 / (SUBSTEPS_PER_RADIAN * natural))
+                let stable = 1.0 / (SUBSTEPS_PER_RADIAN * natural);
+                if ramped {
+                    MAX_SUBSTEP_S.min(stable)
+                } else {
+                    stable
+                }
             }
             _ => MAX_SUBSTEP_S,
         }

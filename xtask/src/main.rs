@@ -1,5 +1,6 @@
 //! `cargo xtask <task>`: the project's automation, in Rust (matklad's cargo-xtask style).
 
+mod bench;
 mod docs;
 mod fit;
 mod fmu;
@@ -29,7 +30,7 @@ tasks:
                    tire constants from footprint measurements (.ssv + name = value)
 ";
 
-type Result<T = ()> = std::result::Result<T, String>;
+pub type Result<T = ()> = std::result::Result<T, String>;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -225,7 +226,5 @@ fn sweep(args: &[String]) -> Result {
 
 fn bench() -> Result {
     let fmu = fmu::package()?;
-    run(cargo()
-        .args(["bench", "--bench", "physics", "--bench", "c_abi"])
-        .env("BRAKE_CONTACT_FMU", &fmu))
+    bench::bench(&fmu)
 }

@@ -1,0 +1,99 @@
+//! `cargo xtask bench`: the criterion benchmarks (physics core and C ABI), the callgrind
+//! instruction counts, and the Markdown table the README quotes (also in target/bench.md).
+
+use std::path::Path;
+use std::process::Command;
+
+use crate::{cargo, root, run, Result};
+
+const SPEEDS: [&str; 3] = ["10", "30", "60"];
+const COUNTS: [&str; 3] = ["20", "40", "100"];
+
+pub fn bench(fmu: &Path) -> Result {
+    run(cargo()
+        .args(["bench", "--bench", "physics", "--bench", "c_abi"])
+        .env("BRAKE_CONTACT_FMU", fmu))?;
+    let held = callgrind("held")?;
+    let abs = callgrind("abs")?;
+    let table = table(held, abs)?;
+    let out = root().join("target").join("bench.md");
+    std::fs::write(&out, &table).map_err(|e| format!("{}: {e}", out.display()))?;
+    println!("{table}");
+    println!("xtask: the table is in {}", out.display());
+    Ok(())
+}
+
+/// Instructions of 1000 × advance(1 ms) (examples/advance_count.rs) under callgrind.
+fn callgrind(case: &str) -> Result<u64> {
+    run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
+    let out = root().join("target").join(format!("callgrind.{case}.out"));
+    run(Command::new("valgrind")
+        .arg("--tool=callgrind")
+        .arg(format!("--callgrind-out-file={}", out.display()))
+        .arg(root().join("target/release/examples/advance_count"))
+        .arg(case))?;
+    let text = std::fs::read_to_string(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    text.lines()
+        .find_map(|l| l.strip_prefix("summary: "))
+        .and_then(|n| n.trim().parse().ok())
+        .ok_or_else(|| format!("{}: no summary line", out.display()))
+}
+
+/// The median of one criterion benchmark [ns].
+fn median_ns(group: &str, id: &str) -> Result<f64> {
+    let path = root()
+        .join("target/criterion")
+        .join(group)
+        .join(id)
+        .join("new/estimates.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    json["median"]["point_estimate"]
+        .as_f64()
+        .ok_or_else(|| format!("{}: no median", path.display()))
+}
+
+fn table(held_instructions: u64, abs_instructions: u64) -> Result<String> {
+    let mf_core = median_ns("yardstick", "magic_formula")?;
+    let cell = |group: &str, id: &str| -> Result<String> {
+        let ns = median_ns(group, id)?;
+        Ok(format!("{:.2} µs ({:.0}×)", ns / 1e3, ns / mf_core))
+    };
+    let mut t = String::from(
+        "| V, N | core held | core ABS-like | C ABI held | C ABI ABS-like |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for n in COUNTS {
+        for v in SPEEDS {
+            let id = format!("V{v}_N{n}");
+            t += &format!(
+                "| {v} m/s, {n} | {} | {} | {} | {} |\n",
+                cell("core_held", &id)?,
+                cell("core_abs", &id)?,
+                cell("abi_held", &id)?,
+                cell("abi_abs", &id)?
+            );
+        }
+    }
+    t += "\n| N | model clone_from | fmi2GetFMUstate (reused) | fmi2SetFMUstate |\n| --- | --- | --- | --- |\n";
+    for n in COUNTS {
+        let ns = |g: &str, id: String| median_ns(g, &id).map(|x| format!("{x:.0} ns"));
+        t += &format!(
+            "| {n} | {} | {} | {} |\n",
+            ns("core_state", format!("clone_from_N{n}"))?,
+            ns("abi_state", format!("get_N{n}"))?,
+            ns("abi_state", format!("set_N{n}"))?
+        );
+    }
+    t += &format!(
+        "\nOne Magic Formula evaluation: {mf_core:.1} ns (the × figures are multiples of it). \
+         fmi2GetReal, one scalar, cached: {:.0} ns; all 15 scalar outputs: {:.0} ns.\n\
+         callgrind, 1000 × advance(1 ms) at V = 30 m/s, N = 40: {:.1} M instructions held, \
+         {:.1} M ABS-like.\n",
+        median_ns("abi_get", "one_scalar_cached")?,
+        median_ns("abi_get", "all_15_scalars_cached")?,
+        held_instructions as f64 / 1e6,
+        abs_instructions as f64 / 1e6
+    );
+    Ok(t)
+}
