@@ -9,6 +9,9 @@
 //! The four functions without an instance (fmi2GetTypesPlatform, fmi2GetVersion, fmi2Instantiate,
 //! fmi2FreeInstance) are written out below, with the same catch_unwind where they run code.
 
+// Every unsafe block says why it is sound.
+#![deny(clippy::undocumented_unsafe_blocks)]
+
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -197,8 +200,8 @@ unsafe fn output<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut 
 /// # Safety
 /// A non-NULL `ptr` is a NUL-terminated string valid during the call.
 unsafe fn text(ptr: fmi2String) -> Option<String> {
-    // SAFETY: by the caller's contract.
     (!ptr.is_null()).then(|| {
+        // SAFETY: non-NULL here, and NUL-terminated by the caller's contract.
         unsafe { CStr::from_ptr(ptr) }
             .to_string_lossy()
             .into_owned()
@@ -302,8 +305,10 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 fmi_export!(fmi2SetDebugLogging(logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let names: Vec<String> = unsafe { input(categories, n, "categories")? }
         .iter()
+        // SAFETY: strings from the importer are NULL or NUL-terminated and valid during the call (FMI 2.0).
         .map(|&p| unsafe { text(p) }.ok_or_else(|| Failure::error("a category is NULL")))
         .collect::<FmiResult<_>>()?;
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
@@ -320,14 +325,17 @@ fmi_export!(fmi2Terminate() | slave | { slave.terminate() });
 fmi_export!(fmi2Reset() | slave | { slave.reset() });
 
 fmi_export!(fmi2GetReal(vr: *const fmi2ValueReference, n: usize, values: *mut fmi2Real) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     slave.get_real(unsafe { input(vr, n, "vr")? }, unsafe { output(values, n, "value")? })
 });
 
 fmi_export!(fmi2GetInteger(vr: *const fmi2ValueReference, n: usize, values: *mut fmi2Integer) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     slave.get_integer(unsafe { input(vr, n, "vr")? }, unsafe { output(values, n, "value")? })
 });
 
 fmi_export!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, values: *mut fmi2Boolean) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let (vr, values) = unsafe { (input(vr, n, "vr")?, output(values, n, "value")?) };
     for (r, v) in vr.iter().zip(values.iter_mut()) {
         let mut b = [false];
@@ -338,6 +346,7 @@ fmi_export!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, values: *mut
 });
 
 fmi_export!(fmi2GetString(vr: *const fmi2ValueReference, n: usize, _values: *mut fmi2String) |_slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     match unsafe { input(vr, n, "vr")? }.first() {
         None => Ok(Status::Ok),
         Some(r) => Err(Failure::error(format!("{r} is not the value reference of a String variable (there are none)"))),
@@ -345,19 +354,24 @@ fmi_export!(fmi2GetString(vr: *const fmi2ValueReference, n: usize, _values: *mut
 });
 
 fmi_export!(fmi2SetReal(vr: *const fmi2ValueReference, n: usize, values: *const fmi2Real) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     slave.set_real(unsafe { input(vr, n, "vr")? }, unsafe { input(values, n, "value")? })
 });
 
 fmi_export!(fmi2SetInteger(vr: *const fmi2ValueReference, n: usize, values: *const fmi2Integer) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     slave.set_integer(unsafe { input(vr, n, "vr")? }, unsafe { input(values, n, "value")? })
 });
 
 fmi_export!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, values: *const fmi2Boolean) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let values: Vec<bool> = unsafe { input(values, n, "value")? }.iter().map(|&b| b != FMI2_FALSE).collect();
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     slave.set_boolean(unsafe { input(vr, n, "vr")? }, &values)
 });
 
 fmi_export!(fmi2SetString(vr: *const fmi2ValueReference, n: usize, _values: *const fmi2String) |_slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     match unsafe { input(vr, n, "vr")? }.first() {
         None => Ok(Status::Ok),
         Some(r) => Err(Failure::error(format!("{r} is not the value reference of a String variable (there are none)"))),
@@ -389,6 +403,7 @@ unsafe fn store_state(
 }
 
 fmi_export!(fmi2GetFMUstate(state: *mut fmi2FMUstate) |slave| {
+    // SAFETY: the importer's FMUstate variable, holding NULL or a state of ours (FMI 2.0).
     let slot = unsafe { state_slot(state)? };
     // SAFETY: the importer's variable holds NULL or one of our states (API contract).
     unsafe {
@@ -410,6 +425,7 @@ fmi_export!(fmi2SetFMUstate(state: fmi2FMUstate) |slave| {
 fmi_export!(fmi2FreeFMUstate(state: *mut fmi2FMUstate) |_slave| {
     // A NULL pointer, or one to NULL, frees nothing (FMI 2.0).
     if !state.is_null() {
+        // SAFETY: the importer's FMUstate variable, holding NULL or a state of ours (FMI 2.0).
         let slot = unsafe { state_slot(state)? };
         // SAFETY: NULL or a state this FMU made and has not freed; the variable is cleared.
         unsafe { Snapshot::free(std::mem::replace(slot, std::ptr::null_mut())) };
@@ -419,6 +435,7 @@ fmi_export!(fmi2FreeFMUstate(state: *mut fmi2FMUstate) |_slave| {
 
 fmi_export!(fmi2SerializedFMUstateSize(state: fmi2FMUstate, size: *mut usize) |_slave| {
     let bytes = snapshot::serialize(try_handle!(state => Snapshot));
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let size = unsafe { output(size, 1, "size")? };
     size[0] = bytes.len();
     Ok(Status::Ok)
@@ -429,13 +446,16 @@ fmi_export!(fmi2SerializeFMUstate(state: fmi2FMUstate, bytes: *mut fmi2Byte, siz
     if size < serialized.len() {
         return Err(Failure::error(format!("buffer of {size} bytes, the state needs {}", serialized.len())));
     }
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let target = unsafe { output(bytes.cast::<u8>(), serialized.len(), "serializedState")? };
     target.copy_from_slice(&serialized);
     Ok(Status::Ok)
 });
 
 fmi_export!(fmi2DeSerializeFMUstate(bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) |_slave| {
+    // SAFETY: the importer's FMUstate variable, holding NULL or a state of ours (FMI 2.0).
     let slot = unsafe { state_slot(state)? };
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let buffer = unsafe { input(bytes.cast::<u8>(), size, "serializedState")? };
     let snapshot = snapshot::deserialize(buffer).map_err(|why| Failure::error(format!("rejected: {why}")))?;
     // SAFETY: the importer's variable holds NULL or one of our states (API contract).
@@ -456,6 +476,7 @@ fmi_export!(fmi2GetDirectionalDerivative(_unknown: *const fmi2ValueReference, _n
 });
 
 fmi_export!(fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, values: *const fmi2Real) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let (vr, order, values) = unsafe { (input(vr, n, "vr")?, input(order, n, "order")?, input(values, n, "value")?) };
     slave.set_input_derivatives(vr, order, values)
 });
@@ -496,6 +517,7 @@ fmi_export!(fmi2GetStatus(kind: c_int, _value: *mut fmi2StatusRaw) |_slave| {
 });
 
 fmi_export!(fmi2GetRealStatus(kind: c_int, value: *mut fmi2Real) |slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let value = unsafe { output(value, 1, "value")? };
     match kind {
         LAST_SUCCESSFUL_TIME => {
@@ -511,6 +533,7 @@ fmi_export!(fmi2GetIntegerStatus(kind: c_int, _value: *mut fmi2Integer) |_slave|
 });
 
 fmi_export!(fmi2GetBooleanStatus(kind: c_int, value: *mut fmi2Boolean) |_slave| {
+    // SAFETY: arrays of the announced length from the importer, valid during the call (FMI 2.0).
     let value = unsafe { output(value, 1, "value")? };
     match kind {
         TERMINATED => {
