@@ -18,7 +18,6 @@ use crate::physics::{
 /// Number of sample points of each `contact.*` array.
 pub const PROFILE_POINTS: usize = 41;
 
-/// Where log messages go; the FFI layer implements it with the importer's callback.
 /// Where log messages go; the FFI layer implements it with the importer's callback, and it
 /// writes the function's name in front of every message.
 pub trait LogSink {
@@ -187,11 +186,12 @@ impl Slave {
         }
     }
 
-    /// The export guard's: which export runs now, and the state its outcome leads to.
+    /// For the export guard: which export runs now (its name heads the log lines).
     pub fn begin_call(&mut self, function: &'static str) {
         self.calling = function;
     }
 
+    /// For the export guard: the state the call's outcome leads to.
     pub fn set_state(&mut self, state: MachineState) {
         self.core.state = state;
     }
