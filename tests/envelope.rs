@@ -92,10 +92,11 @@ fn the_grid_keeps_the_friction_bound_and_n40_matches_n400() {
                                 let mu_fz = coarse.friction.max_coefficient() * load;
                                 let resolution = (mean - reference).abs() / mu_fz;
                                 worst_bound = worst_bound.max(bound);
-                                // The high-grip corner (README): μ·scale above 1 at 30 % slip and more,
-                                // where a tip that sticks again near the leading edge makes N = 40's
-                                // transient depart from its own steady start by up to 3 %.
-                                let corner = scale > 1.0 && s.abs() >= 0.3;
+                                // The steep-edge corner (README): μ·scale above 1, or a light load, at
+                                // 30 % slip and more, where a tip that sticks again near the leading
+                                // edge makes N = 40's transient depart from its own steady start by
+                                // up to 3 %.
+                                let corner = (scale > 1.0 || load <= 300.0) && s.abs() >= 0.3;
                                 let allowed = if corner { 0.03 } else { 0.01 };
                                 assert!(resolution <= allowed, "{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s}: {mean} vs {reference}");
                                 points += 1;
@@ -114,7 +115,7 @@ fn the_grid_keeps_the_friction_bound_and_n40_matches_n400() {
             }
         }
     }
-    println!("envelope grid, {points} points: max |Fx|/(mu*Fz) = {worst_bound:.12}; worst N=40 vs N=400 = {:.3} % of mu*Fz ({worst_at}); in the high-grip corner {:.3} %", 100.0 * worst_resolution, 100.0 * worst_corner);
+    println!("envelope grid, {points} points: max |Fx|/(mu*Fz) = {worst_bound:.12}; worst N=40 vs N=400 = {:.3} % of mu*Fz ({worst_at}); in the steep-edge corner {:.3} %", 100.0 * worst_resolution, 100.0 * worst_corner);
     assert!(worst_bound <= 1.0 + 1e-12, "{worst_bound}");
 }
 

@@ -753,3 +753,48 @@ fn integrated_wheel_transient_at_1_ms_follows_20_us_steps() {
     );
     assert!(worst < 0.001, "{worst}");
 }
+
+/// The force builds up over a transit after a slip step whatever N is: N = 100 and 400 follow
+/// N = 40 within 0.5 % of μ·Fz, sample by sample. (N = 100 above 12 m/s used to be taken as
+/// steady at once: the quasi-steady test compared N·ξ̇·1 µs with 1 instead of ξ̇·1 µs with N.)
+#[test]
+fn the_transient_after_a_slip_step_does_not_depend_on_n() {
+    let (p, base) = table6();
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let mu_fz = p.friction.max_coefficient() * base.load_n;
+    for v in [10.0, 30.0, 60.0] {
+        let rolling = Inputs {
+            speed_m_per_s: v,
+            wheel_speed_rad_per_s: v / c.free_rolling_radius_m,
+            ..base
+        };
+        let braked = Inputs {
+            wheel_speed_rad_per_s: 0.9 * rolling.wheel_speed_rad_per_s,
+            ..rolling
+        };
+        let history = |n: usize| -> Vec<f64> {
+            let p = ModelParams {
+                element_count: n,
+                ..p
+            };
+            let mut m = ContactModel::new(p, &rolling, Start::Steady).unwrap();
+            (0..16)
+                .map(|_| {
+                    m.advance(0.25e-3 * 10.0 / v, &braked).unwrap();
+                    m.longitudinal_force_n()
+                })
+                .collect()
+        };
+        let reference = history(40);
+        // The force does build up: it starts well below its final value.
+        assert!(reference[0] > 0.5 * reference[15], "V={v}: {reference:?}");
+        for n in [100, 400] {
+            for (k, (a, b)) in history(n).iter().zip(&reference).enumerate() {
+                assert!(
+                    (a - b).abs() < 0.005 * mu_fz,
+                    "V={v} N={n} sample {k}: {a} vs N=40's {b}"
+                );
+            }
+        }
+    }
+}

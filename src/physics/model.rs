@@ -614,8 +614,11 @@ impl ContactModel {
             if !contact.is_loaded() {
                 self.tread.unload();
                 substep = remaining.min(max_substep);
-            } else if slots_per_s * self.tread.len() as f64 * MIN_TRANSIT_S > 1.0 {
-                // The tread crosses the contact within MIN_TRANSIT_S: it is steady already.
+            } else if slots_per_s * MIN_TRANSIT_S > self.tread.len() as f64 {
+                // The tread crosses the contact (N slots) within MIN_TRANSIT_S: it is steady
+                // already. (This read N·rate·MIN_TRANSIT_S > 1 before, which took N = 100 as
+                // steady above 12 m/s and lost its transient: found by the speed issue's
+                // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
                 substep = remaining.min(max_substep);
                 self.tread.march_steady(
                     &contact,
