@@ -84,7 +84,9 @@ impl TireParams {
     fn eq3_contact_length_m(&self, deflection_m: f64) -> Option<f64> {
         let r0 = self.free_radius_m;
         let k = self.length_factor(deflection_m);
-        let half_sq = (k * r0).powi(2) - (r0 - deflection_m).powi(2);
+        // Squares as products: exact and the same on every platform (Miri randomizes powi).
+        let (outer, inner) = (k * r0, r0 - deflection_m);
+        let half_sq = outer * outer - inner * inner;
         (half_sq > 0.0 && k > 0.0).then(|| 2.0 * half_sq.sqrt())
     }
 

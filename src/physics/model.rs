@@ -942,7 +942,12 @@ mod tests {
         for inputs in [table6, crawl] {
             let a = ContactModel::new(prescribed, &inputs, Start::Steady).unwrap();
             let b = ContactModel::new(integrated, &inputs, Start::Steady).unwrap();
-            assert_eq!(a.tread().elements(), b.tread().elements());
+            // The same state to rounding (Miri perturbs some float operations by an ulp).
+            for (x, y) in a.tread().elements().iter().zip(b.tread().elements()) {
+                assert_eq!(x.slide_direction, y.slide_direction);
+                assert!((x.deformation_m - y.deformation_m).abs() <= 1e-12);
+                assert!((x.sliding_speed_m_per_s - y.sliding_speed_m_per_s).abs() <= 1e-9);
+            }
             assert!(a.longitudinal_force_n().is_finite());
         }
     }
