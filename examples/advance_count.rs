@@ -1,7 +1,7 @@
 //! Instruction counts for `valgrind --tool=callgrind` (`cargo xtask bench` runs it):
 //! 1000 × advance(1 ms) at V = 30 m/s, N = 40, with held inputs on a prescribed wheel
 //! (`held`, the default) or the benchmarks' ABS-like inputs on an integrated wheel (`abs`).
-#[path = "../benches/workload/mod.rs"]
+#[path = "../benches/workload/cases.rs"]
 mod workload;
 
 use brake_contact::physics::*;

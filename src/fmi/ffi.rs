@@ -33,13 +33,7 @@ impl LogSink for CallbackSink {
     fn emit(&self, function: &str, status: Status, category: Category, message: &str) {
         let line = format!("{function}: {message}").replace('\0', " ");
         let line = CString::new(line).unwrap_or_default();
-        let category = match category {
-            Category::Events => c"logEvents",
-            Category::StatusWarning => c"logStatusWarning",
-            Category::StatusError => c"logStatusError",
-            Category::StatusFatal => c"logStatusFatal",
-            Category::All => c"logAll",
-        };
+        let category = CString::new(category.name()).unwrap_or_default();
         // SAFETY: the importer gave this logger with this environment at instantiation and
         // keeps both valid while the instance lives; every string is NUL-terminated and the
         // "%s" format makes the message pass through vsnprintf untouched.

@@ -620,14 +620,8 @@ impl ContactModel {
                 // steady above 12 m/s and lost its transient: found by the speed issue's
                 // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
                 substep = remaining.min(max_substep);
-                self.tread.march_steady(
-                    &contact,
-                    p.kinematics,
-                    &law,
-                    speed,
-                    slots_per_s,
-                    max_substep,
-                );
+                self.tread
+                    .march_steady(&contact, p.kinematics, &law, speed, slots_per_s);
             } else if periodic
                 && slots_crossed > (self.tread.len() + 1) as f64
                 && (dt - elapsed) * slots_per_s >= 2.0
@@ -752,18 +746,12 @@ impl ContactModel {
         // would make the march's slot time infinite).
         const LONGEST_SLOT_S: f64 = 1e9;
         if slots_per_s * LONGEST_SLOT_S > 1.0 {
-            // The march holds the spin, so an integrated wheel's torsional mode sets no substep
-            // here: its steady state is the prescribed wheel's at the same spin. (With that
-            // limit, a crawling wheel's slot of minutes took millions of substeps: the fuzzer's
+            // The march holds the spin, so an integrated wheel's steady state is the prescribed
+            // wheel's at the same spin. (It used to march with the wheel's torsional substep: a
+            // crawling wheel's slot of minutes took millions of them, the fuzzer's
             // state_payload timeout.)
-            self.tread.march_steady(
-                &contact,
-                p.kinematics,
-                &law,
-                speed,
-                slots_per_s,
-                f64::INFINITY,
-            );
+            self.tread
+                .march_steady(&contact, p.kinematics, &law, speed, slots_per_s);
         } else {
             self.tread.fill_locked(&contact, p.kinematics, &law, speed);
         }

@@ -86,7 +86,10 @@ impl TreadElement {
     /// holds up to the static limit μ(0)·p; a sliding one up to μ(Vs)·p, with Vs from Eq. 19
     /// relaxing toward the ground's drag along the slide. Where the trial stays within that
     /// bound the element sticks again, so a tip never slides against the drag.
-    #[inline]
+    /// Always inlined: it is the inner loop of every sweep, and left to itself the compiler
+    /// stopped inlining it once the steady march called it from a simpler loop (16 % more
+    /// instructions per step).
+    #[inline(always)]
     pub fn step(&mut self, slip_speed: f64, dt: f64, pressure_pa: f64, law: &TreadLaw) {
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
         let travel = slip_speed * dt;
@@ -465,8 +468,9 @@ impl TreadState {
     }
 
     /// Fills the contact with the steady state of these conditions: one element is marched
-    /// from the leading edge with the substeps [`TreadState::sweep`] would take, and element j
-    /// gets its state at node j. `slots_per_s` is the ξ rate in slots (> 0).
+    /// from the leading edge a slot per update, as [`TreadState::sweep`] moves it with held
+    /// inputs and a held spin, and element j gets its state at node j. `slots_per_s` is the ξ
+    /// rate in slots (> 0).
     pub fn march_steady(
         &mut self,
         contact: &Contact,
@@ -474,27 +478,16 @@ impl TreadState {
         law: &TreadLaw,
         speed_m_per_s: f64,
         slots_per_s: f64,
-        max_substep_s: f64,
     ) {
         self.refresh_nodes(contact, kinematics, law);
         let slot_time = 1.0 / slots_per_s;
         let mut element = TreadElement::default();
         for j in 0..self.elements.len() {
             self.elements[j] = element;
-            let mut phase = 0.0;
-            while phase < 1.0 {
-                let to_boundary = (1.0 - phase) * slot_time;
-                let (dt, phase_end) = if to_boundary <= max_substep_s {
-                    (to_boundary, 1.0)
-                } else {
-                    (max_substep_s, phase + max_substep_s * slots_per_s)
-                };
-                let x_start = Self::position(&self.nodes_m, j, phase);
-                let x_end = Self::position(&self.nodes_m, j, phase_end);
-                let slip_speed = speed_m_per_s - (x_start - x_end) / dt;
-                element.step(slip_speed, dt, contact.pressure.at(x_end), law);
-                phase = phase_end;
-            }
+            let x_start = Self::position(&self.nodes_m, j, 0.0);
+            let x_end = Self::position(&self.nodes_m, j, 1.0);
+            let slip_speed = speed_m_per_s - (x_start - x_end) / slot_time;
+            element.step(slip_speed, slot_time, contact.pressure.at(x_end), law);
         }
         self.phase = 0.0;
     }

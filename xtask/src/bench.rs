@@ -6,8 +6,9 @@ use std::process::Command;
 
 use crate::{cargo, root, run, Result};
 
-const SPEEDS: [&str; 3] = ["10", "30", "60"];
-const COUNTS: [&str; 3] = ["20", "40", "100"];
+#[path = "../../benches/workload/cases.rs"]
+mod cases;
+use cases::{case, ELEMENT_COUNTS, SPEEDS_M_PER_S};
 
 pub fn bench(fmu: &Path) -> Result {
     run(cargo()
@@ -63,9 +64,9 @@ fn table(held_instructions: u64, abs_instructions: u64) -> Result<String> {
     let mut t = String::from(
         "| V, N | core held | core ABS-like | C ABI held | C ABI ABS-like |\n| --- | --- | --- | --- | --- |\n",
     );
-    for n in COUNTS {
-        for v in SPEEDS {
-            let id = format!("V{v}_N{n}");
+    for n in ELEMENT_COUNTS {
+        for v in SPEEDS_M_PER_S {
+            let id = case(v, n);
             t += &format!(
                 "| {v} m/s, {n} | {} | {} | {} | {} |\n",
                 cell("core_held", &id)?,
@@ -76,7 +77,7 @@ fn table(held_instructions: u64, abs_instructions: u64) -> Result<String> {
         }
     }
     t += "\n| N | model clone_from | fmi2GetFMUstate (reused) | fmi2SetFMUstate |\n| --- | --- | --- | --- |\n";
-    for n in COUNTS {
+    for n in ELEMENT_COUNTS {
         let ns = |g: &str, id: String| median_ns(g, &id).map(|x| format!("{x:.0} ns"));
         t += &format!(
             "| {n} | {} | {} | {} |\n",
