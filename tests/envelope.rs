@@ -9,38 +9,8 @@
 
 use brake_contact::physics::*;
 
-const KINEMATICS: [Kinematics; 2] = [Kinematics::RigidRotation, Kinematics::ConstantSpeed];
-const LAWS: [FrictionLaw; 2] = [FrictionLaw::Linear, FrictionLaw::Exponential];
-
-fn params(kinematics: Kinematics, law: FrictionLaw, scale: f64, n: usize) -> ModelParams {
-    let mut p = ModelParams {
-        kinematics,
-        element_count: n,
-        ..ModelParams::default()
-    };
-    p.friction.law = law;
-    p.friction.road_scale = scale;
-    p
-}
-
-/// Inputs at a brake slip s = (V − ω·re)/max(V, ω·re), for V > 0, on the road of `p`.
-fn at_slip(p: &ModelParams, load_n: f64, inflation_pa: f64, speed: f64, slip: f64) -> Inputs {
-    let c = Contact::new(&p.tire, p.pressure, load_n, inflation_pa).unwrap();
-    let rolling = if slip >= 0.0 {
-        (1.0 - slip) * speed
-    } else {
-        speed / (1.0 + slip)
-    };
-    Inputs {
-        load_n,
-        inflation_pa,
-        speed_m_per_s: speed,
-        wheel_speed_rad_per_s: rolling / c.free_rolling_radius_m,
-        brake_torque_nm: 0.0,
-        drive_torque_nm: 0.0,
-        road_scale: p.friction.road_scale,
-    }
-}
+mod grid;
+use grid::*;
 
 /// The steady start, then 1.5 transits at held inputs: (start force, time-mean force, largest
 /// |Fx|/(μmax·Fz) seen).
@@ -65,25 +35,18 @@ fn run(p: &ModelParams, inputs: &Inputs) -> (f64, f64, f64) {
 
 #[test]
 fn the_grid_keeps_the_friction_bound_and_n40_matches_n400() {
-    let slips = [
-        -0.9, -0.3, -0.1, -0.03, -0.01, -0.003, 0.0, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0,
-    ];
-    let loads = [300.0, 3000.0, 9000.0];
-    let pressures = [1.2e5, 2e5, 3e5];
-    let speeds = [1.5, 10.0, 40.0, 70.0];
-    let scales = [0.05, 0.2, 0.6, 1.2];
     let (mut worst_bound, mut worst_resolution, mut points) = (0.0f64, 0.0f64, 0);
     let mut worst_corner = 0.0f64;
     let mut worst_at = String::new();
     for kinematics in KINEMATICS {
         for law in LAWS {
-            for scale in scales {
+            for scale in ROAD_SCALES {
                 let coarse = params(kinematics, law, scale, 40);
                 let fine = params(kinematics, law, scale, 400);
-                for load in loads {
-                    for pa in pressures {
-                        for v in speeds {
-                            for s in slips {
+                for load in LOADS_N {
+                    for pa in PRESSURES_PA {
+                        for v in SPEEDS_M_PER_S {
+                            for s in SLIPS {
                                 let inputs = at_slip(&coarse, load, pa, v, s);
                                 let (_, mean, bound) = run(&coarse, &inputs);
                                 let reference = ContactModel::new(fine, &inputs, Start::Steady)

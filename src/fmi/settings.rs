@@ -6,7 +6,7 @@ use super::description::{
 };
 use crate::physics::{
     FrictionLaw, FrictionParams, Inputs, Kinematics, LowSpeedDamping, ModelParams, PressureShape,
-    TireParams, WheelMode, WheelParams,
+    Stepping, TireParams, WheelMode, WheelParams,
 };
 
 /// Everything a master can set, in SI units.
@@ -262,6 +262,7 @@ impl Settings {
                 inertia_kg_m2: self.wheel_inertia_kg_m2,
             },
             damping: self.damping,
+            stepping: Stepping::default(),
         }
     }
 }

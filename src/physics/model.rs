@@ -22,6 +22,20 @@ pub struct ModelParams {
     pub friction: FrictionParams,
     pub wheel: WheelParams,
     pub damping: LowSpeedDamping,
+    pub stepping: Stepping,
+}
+
+/// How [`ContactModel::advance_ramp`] moves the tread under held inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum Stepping {
+    /// Once every element has entered under the held inputs (a prescribed wheel), the tread
+    /// repeats itself slot after slot: a step takes the steady march (cached) moved on to its end
+    /// phase, whatever its length and the speed.
+    #[default]
+    Periodic,
+    /// Slot by slot always, the periodic shortcut only within one advance: the scheme before,
+    /// kept as the reference the tests compare `Periodic` with.
+    SlotLimited,
 }
 
 /// A damping of the tread's deformation rate at a fixed place in the contact, faded out above
@@ -87,6 +101,7 @@ impl Default for ModelParams {
             friction: FrictionParams::default(),
             wheel: WheelParams::default(),
             damping: LowSpeedDamping::default(),
+            stepping: Stepping::default(),
         }
     }
 }
@@ -245,6 +260,16 @@ impl Inputs {
         }
     }
 
+    /// The same inputs for a prescribed wheel's tread: the torques act on the wheel only.
+    fn moves_the_tread_as(&self, other: &Inputs) -> bool {
+        let tread = |i: &Inputs| Inputs {
+            brake_torque_nm: 0.0,
+            drive_torque_nm: 0.0,
+            ..*i
+        };
+        tread(self) == tread(other)
+    }
+
     fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
         let l = |a: f64, b: f64| a + s * (b - a);
         Inputs {
@@ -382,6 +407,8 @@ pub struct ModelState {
     pub direction: f64,
     pub wheel_speed_rad_per_s: f64,
     pub inputs: Inputs,
+    /// Slots the tread crossed under the current inputs with a prescribed wheel.
+    pub held_slots: f64,
 }
 
 /// A braking contact that evolves in time.
@@ -395,6 +422,9 @@ pub struct ContactModel {
     wheel_speed_rad_per_s: f64,
     inputs: Inputs,
     contact: Contact,
+    /// Slots the tread crossed under `inputs` with a prescribed wheel: past N + 1, every element
+    /// entered under them (see [`Stepping::Periodic`]).
+    held_slots: f64,
 }
 
 impl Clone for ContactModel {
@@ -406,6 +436,7 @@ impl Clone for ContactModel {
             wheel_speed_rad_per_s: self.wheel_speed_rad_per_s,
             inputs: self.inputs,
             contact: self.contact,
+            held_slots: self.held_slots,
         }
     }
 
@@ -417,6 +448,7 @@ impl Clone for ContactModel {
         self.wheel_speed_rad_per_s = source.wheel_speed_rad_per_s;
         self.inputs = source.inputs;
         self.contact = source.contact;
+        self.held_slots = source.held_slots;
     }
 }
 
@@ -430,6 +462,7 @@ impl ContactModel {
             direction: self.direction,
             wheel_speed_rad_per_s: self.wheel_speed_rad_per_s,
             inputs: self.inputs,
+            held_slots: self.held_slots,
         }
     }
 
@@ -461,6 +494,7 @@ impl ContactModel {
             });
         }
         finite("omegaWheel", state.wheel_speed_rad_per_s)?;
+        non_negative("held slots", state.held_slots)?;
         for e in &state.elements {
             finite("tread deformation", e.deformation_m)?;
             finite("tread sliding speed", e.sliding_speed_m_per_s)?;
@@ -488,6 +522,7 @@ impl ContactModel {
             wheel_speed_rad_per_s: state.wheel_speed_rad_per_s,
             inputs: state.inputs,
             contact,
+            held_slots: state.held_slots,
         })
     }
 
@@ -509,6 +544,7 @@ impl ContactModel {
             wheel_speed_rad_per_s: initial.wheel_speed_rad_per_s,
             inputs: *initial,
             contact,
+            held_slots: 0.0,
         };
         model
             .tread
@@ -541,6 +577,7 @@ impl ContactModel {
         .on_road(&self.inputs);
         candidate.validate()?;
         self.params = candidate;
+        self.held_slots = 0.0;
         Ok(())
     }
 
@@ -581,9 +618,15 @@ impl ContactModel {
         // A step too short to move anything (its 1/dt would overflow: found by the fuzzer, a
         // step of 1e-321 s gave NaN) only takes the end inputs.
         let mut elapsed = if dt < SHORTEST_STEP_S { dt } else { 0.0 };
-        // Slots crossed in this advance with the same held conditions (prescribed wheel).
+        // Slots crossed with the same held conditions (prescribed wheel): in this advance, and
+        // since the inputs last changed.
         let periodic = end == start && p.wheel.mode == WheelMode::Prescribed;
         let mut slots_crossed = 0.0;
+        let mut held_slots = if periodic && start.moves_the_tread_as(&self.inputs) {
+            self.held_slots
+        } else {
+            0.0
+        };
         while elapsed < dt {
             let (inputs, contact) = if end == start {
                 (*start, contact_start)
@@ -622,6 +665,31 @@ impl ContactModel {
                 substep = remaining.min(max_substep);
                 self.tread
                     .march_steady(&contact, p.kinematics, &law, speed, slots_per_s);
+            } else if periodic
+                && p.stepping == Stepping::Periodic
+                && held_slots > (self.tread.len() + 1) as f64
+                && slots_per_s > 0.0
+                && p.damping.at(inputs.speed_m_per_s) == 0.0
+            {
+                // Every element entered under these held conditions: the tread is the steady
+                // march moved on to the end phase, at the cost of one march (cached) and one
+                // sweep whatever the step and the speed. (Not under the low-speed damping: its
+                // rate depends on where the steps cut the slots, by up to 0.35 % of μ·Fz at
+                // 1.5 m/s, and a slot takes longer than a step there anyway.)
+                substep = remaining;
+                let phase_end = (self.tread.phase() + remaining * slots_per_s).fract();
+                self.tread.steady_moved_to(
+                    &contact,
+                    p.kinematics,
+                    &law,
+                    Sweep {
+                        dt: phase_end / slots_per_s,
+                        phase_end,
+                        speed_m_per_s: speed,
+                        damping_s: 0.0,
+                    },
+                    slots_per_s,
+                );
             } else if periodic
                 && slots_crossed > (self.tread.len() + 1) as f64
                 && (dt - elapsed) * slots_per_s >= 2.0
@@ -679,6 +747,7 @@ impl ContactModel {
             self.contact = contact;
             elapsed += substep;
             slots_crossed += substep * slots_per_s;
+            held_slots += substep * slots_per_s;
         }
         // Leave the contact (and its nodes) as the end inputs define it, so that the state is
         // a function of what `state()` saves.
@@ -688,6 +757,7 @@ impl ContactModel {
         self.tread
             .refresh_nodes(&contact_end, p.kinematics, &self.params.tread_law());
         self.inputs = *end;
+        self.held_slots = if periodic { held_slots } else { 0.0 };
         if p.wheel.mode == WheelMode::Prescribed {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
         }
@@ -755,6 +825,8 @@ impl ContactModel {
         } else {
             self.tread.fill_locked(&contact, p.kinematics, &law, speed);
         }
+        // The steady state is periodic already: as if held forever.
+        self.held_slots = f64::MAX;
     }
 
     /// Fx now [N].

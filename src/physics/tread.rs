@@ -162,7 +162,7 @@ const MIN_RATE_SUBSTEP_S: f64 = 1e-9;
 /// N elements spread evenly in ξ over the contact, in travel order (0 next to the leading
 /// edge). Element j sits at ξ = 1 − (j + θ)·2/N; when θ reaches 1 the last one leaves at the
 /// trailing edge and an undeformed one enters at the leading edge.
-#[derive(Debug, PartialEq)]
+#[derive(Debug)]
 pub struct TreadState {
     elements: Vec<TreadElement>,
     /// θ ∈ [0, 1): how far the elements are between two entries.
@@ -173,6 +173,31 @@ pub struct TreadState {
     nodes_for: Option<(Contact, Kinematics)>,
     /// Work space of [`TreadState::refresh_nodes`]'s remap, so that it allocates nothing.
     scratch: Vec<TreadElement>,
+    /// The last steady march at phase 0, and the conditions it was marched for: a cache of
+    /// [`TreadState::steady_moved_to`], a function of its key.
+    steady: Vec<TreadElement>,
+    steady_for: Option<SteadyKey>,
+}
+
+/// The conditions a steady march depends on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SteadyKey {
+    contact: Contact,
+    kinematics: Kinematics,
+    speed_m_per_s: f64,
+    slots_per_s: f64,
+    stiffness_n_per_m3: f64,
+    friction: FrictionParams,
+}
+
+/// The state, not the work space and caches.
+impl PartialEq for TreadState {
+    fn eq(&self, other: &Self) -> bool {
+        self.elements == other.elements
+            && self.phase == other.phase
+            && self.nodes_m == other.nodes_m
+            && self.nodes_for == other.nodes_for
+    }
 }
 
 /// ∫τ dx and ∫p dx over the contact with the elements' quadrature [N/m].
@@ -214,6 +239,8 @@ impl Clone for TreadState {
             nodes_m: self.nodes_m.clone(),
             nodes_for: self.nodes_for,
             scratch: self.scratch.clone(),
+            steady: self.steady.clone(),
+            steady_for: self.steady_for,
         }
     }
 
@@ -224,6 +251,8 @@ impl Clone for TreadState {
         self.nodes_m.clone_from(&source.nodes_m);
         self.nodes_for = source.nodes_for;
         self.scratch.clone_from(&source.scratch);
+        self.steady.clone_from(&source.steady);
+        self.steady_for = source.steady_for;
     }
 }
 
@@ -237,6 +266,8 @@ impl TreadState {
             nodes_m: vec![0.0; n + 1],
             nodes_for: None,
             scratch: vec![TreadElement::default(); n],
+            steady: vec![TreadElement::default(); n],
+            steady_for: None,
         }
     }
 
@@ -247,6 +278,8 @@ impl TreadState {
             nodes_m: vec![0.0; element_count + 1],
             nodes_for: None,
             scratch: vec![TreadElement::default(); element_count],
+            steady: vec![TreadElement::default(); element_count],
+            steady_for: None,
         }
     }
 
@@ -490,6 +523,39 @@ impl TreadState {
             element.step(slip_speed, slot_time, contact.pressure.at(x_end), law);
         }
         self.phase = 0.0;
+    }
+
+    /// The tread under held conditions once every element entered under them: the steady march
+    /// of those conditions (from the cache when they are the last ones), moved on from phase 0
+    /// by `sweep` (its `phase_end` < 1; nothing to move at 0). `slots_per_s` > 0.
+    pub fn steady_moved_to(
+        &mut self,
+        contact: &Contact,
+        kinematics: Kinematics,
+        law: &TreadLaw,
+        sweep: Sweep,
+        slots_per_s: f64,
+    ) {
+        let key = SteadyKey {
+            contact: *contact,
+            kinematics,
+            speed_m_per_s: sweep.speed_m_per_s,
+            slots_per_s,
+            stiffness_n_per_m3: law.stiffness_n_per_m3,
+            friction: *law.friction,
+        };
+        if self.steady_for == Some(key) {
+            self.refresh_nodes(contact, kinematics, law);
+            self.elements.copy_from_slice(&self.steady);
+            self.phase = 0.0;
+        } else {
+            self.march_steady(contact, kinematics, law, sweep.speed_m_per_s, slots_per_s);
+            self.steady.copy_from_slice(&self.elements);
+            self.steady_for = Some(key);
+        }
+        if sweep.phase_end > 0.0 {
+            self.sweep(contact, kinematics, law, sweep);
+        }
     }
 
     /// Every element sliding at the full slip speed: the steady state of a locked wheel.
