@@ -53,21 +53,10 @@ fn worst_difference(
     worst
 }
 
-/// Where both stepping schemes' own dependence on the step is largest: the rigid rotation
-/// with the exponential law under heavy loads on soft tires, near free rolling and driving,
-/// where a sliding tip sticks again behind the steep leading edge and the place it does snaps
-/// to the slots (README, "Stepping").
-fn heavy_load_corner(kinematics: Kinematics, law: FrictionLaw, load: f64, pa: f64) -> bool {
-    kinematics == Kinematics::RigidRotation
-        && law == FrictionLaw::Exponential
-        && load >= 9000.0
-        && pa <= 2e5
-}
-
 #[test]
 fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
     for h in [1e-3, 1e-2] {
-        let (mut worst, mut worst_corner, mut points) = (0.0f64, 0.0f64, 0);
+        let (mut worst, mut points) = (0.0f64, 0);
         let mut worst_at = String::new();
         for kinematics in KINEMATICS {
             for law in LAWS {
@@ -82,10 +71,7 @@ fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
                                     let d =
                                         worst_difference(&fast, &reference, &inputs, &inputs, h);
                                     points += 1;
-                                    if heavy_load_corner(kinematics, law, load, pa) {
-                                        worst_corner = worst_corner.max(d);
-                                        assert!(d <= 0.004, "{kinematics:?} {law:?} {scale} {load} {pa} {v} {s}: {d}");
-                                    } else if d > worst {
+                                    if d > worst {
                                         worst = d;
                                         worst_at = format!("{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s}");
                                     }
@@ -97,14 +83,10 @@ fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
             }
         }
         println!(
-            "h = {h} s, {points} points: worst {:.3} % of mu*Fz ({worst_at}); heavy-load corner {:.3} %",
-            100.0 * worst,
-            100.0 * worst_corner
+            "h = {h} s, {points} points: worst {:.3} % of mu*Fz ({worst_at})",
+            100.0 * worst
         );
         assert!(worst <= 0.002, "h = {h}: {worst} at {worst_at}");
-        if h >= 1e-2 {
-            assert!(worst_corner <= 0.002, "h = {h}: {worst_corner}");
-        }
     }
 }
 

@@ -663,8 +663,14 @@ impl ContactModel {
                 // steady above 12 m/s and lost its transient: found by the speed issue's
                 // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
                 substep = remaining.min(max_substep);
-                self.tread
-                    .march_steady(&contact, p.kinematics, &law, speed, slots_per_s);
+                self.tread.march_steady(
+                    &contact,
+                    p.kinematics,
+                    &law,
+                    speed,
+                    self.direction * omega,
+                    slots_per_s,
+                );
             } else if periodic
                 && p.stepping == Stepping::Periodic
                 && held_slots > (self.tread.len() + 1) as f64
@@ -686,6 +692,7 @@ impl ContactModel {
                         dt: phase_end / slots_per_s,
                         phase_end,
                         speed_m_per_s: speed,
+                        omega_rad_per_s: self.direction * omega,
                         damping_s: 0.0,
                     },
                     slots_per_s,
@@ -722,6 +729,7 @@ impl ContactModel {
                     dt: dt_sub,
                     phase_end,
                     speed_m_per_s: self.direction * mid.speed_m_per_s,
+                    omega_rad_per_s: self.direction * omega,
                     damping_s: p.damping.at(mid.speed_m_per_s),
                 };
                 self.tread.sweep(&contact, p.kinematics, &law, sweep);
@@ -821,7 +829,7 @@ impl ContactModel {
             // crawling wheel's slot of minutes took millions of them, the fuzzer's
             // state_payload timeout.)
             self.tread
-                .march_steady(&contact, p.kinematics, &law, speed, slots_per_s);
+                .march_steady(&contact, p.kinematics, &law, speed, omega, slots_per_s);
         } else {
             self.tread.fill_locked(&contact, p.kinematics, &law, speed);
         }

@@ -8,7 +8,7 @@ use super::error::ContactError;
 use super::geometry::Contact;
 use super::kinematics::xi_rate;
 use super::model::{Inputs, ModelParams};
-use super::tread::{TreadElement, TreadLaw};
+use super::tread::{Slip, TreadElement, TreadLaw};
 
 /// Totals over the contact, ISO 8855 signs.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -202,6 +202,15 @@ impl March<'_> {
         TreadLaw::new(self.params.tread_stiffness_n_per_m3, &self.params.friction)
     }
 
+    /// V − V1(x) (Eq. 6–8).
+    fn slip_at(&self, x_m: f64) -> f64 {
+        self.speed
+            - self
+                .params
+                .kinematics
+                .base_speed(&self.contact, self.omega, x_m)
+    }
+
     /// Eq. 13 from a point where the element stuck with deformation e_ref: s = e_ref +
     /// V·(t − t_ref) − (x_ref − x), t the time since entry; and the margin g = Kx·|s| − μ0·p.
     fn stuck(&self, from: Stuck, xi: f64) -> (f64, f64, f64) {
@@ -261,14 +270,22 @@ impl March<'_> {
                 };
                 let dt_c = (xi_c - xi) / xi_rate(&self.contact, self.omega);
                 if dt_c > 0.0 {
-                    let slip = self.speed - (x_c - out.x_m[k]) / dt_c;
+                    let slip = Slip {
+                        mean_m_per_s: self.speed - (x_c - out.x_m[k]) / dt_c,
+                        start_m_per_s: self.slip_at(x_c),
+                        end_m_per_s: self.slip_at(out.x_m[k]),
+                    };
                     element.step(slip, dt_c, out.pressure_pa[k], &law);
                 }
                 out.breakaway_x_m[k] = x_c;
                 out.breakaway_stress_pa[k] = stress_c;
                 last_breakaway = Some(Breakaway { x_m: x_c });
             } else {
-                let slip = self.speed - (out.x_m[k - 1] - out.x_m[k]) / dt;
+                let slip = Slip {
+                    mean_m_per_s: self.speed - (out.x_m[k - 1] - out.x_m[k]) / dt,
+                    start_m_per_s: self.slip_at(out.x_m[k - 1]),
+                    end_m_per_s: self.slip_at(out.x_m[k]),
+                };
                 element.step(slip, dt, out.pressure_pa[k], &law);
             }
             stuck = (!element.is_sliding()).then_some(Stuck {

@@ -42,23 +42,62 @@ impl<'a> TreadLaw<'a> {
     }
 
     /// Eq. 19: β·p·dVs/dt = Kx·(drag − Vs), solved exactly with the coefficients frozen over
-    /// `dt`, so it stays stable as p → 0. β = −dμ/dVs of the law varies with Vs (the
-    /// exponential law's by a factor e over vS): it is taken at the mean of the start and a
-    /// first prediction of the end, which makes the update second-order in dt.
+    /// `dt` and the drag running linearly from `drag_start` to `drag_end`, so it stays stable
+    /// as p → 0. β = −dμ/dVs of the law varies with Vs (the exponential law's by a factor e over
+    /// vS): it is taken at the mean of the start and a first prediction of the end, which makes
+    /// the update second-order in dt.
     #[inline]
-    fn relaxed_sliding_speed(&self, start: f64, drag: f64, dt: f64, pressure_pa: f64) -> f64 {
+    fn relaxed_sliding_speed(
+        &self,
+        start: f64,
+        drag_start: f64,
+        drag_end: f64,
+        dt: f64,
+        pressure_pa: f64,
+    ) -> f64 {
+        let drag_rate = if dt > 0.0 {
+            (drag_end - drag_start) / dt
+        } else {
+            0.0
+        };
         let relax = |at: f64| {
             let relaxation_s =
                 self.friction.decay_slope_s_per_m(at) * pressure_pa / self.stiffness_n_per_m3;
             if relaxation_s > 0.0 {
-                drag + (start - drag) * math::exp(-dt / relaxation_s)
+                // Vs lags the drag by relaxation·rate once the start has decayed.
+                let lag = relaxation_s * drag_rate;
+                drag_end - lag + (start - drag_start + lag) * math::exp(-dt / relaxation_s)
             } else {
-                drag
+                drag_end
             }
         };
         match self.friction.law {
             FrictionLaw::Linear => relax(start),
             FrictionLaw::Exponential => relax(0.5 * (start + relax(start))),
+        }
+    }
+}
+
+/// The slip speed Vslip = V − V1 an element meets over a substep: its mean, which moves a stuck
+/// tip exactly (V·dt minus its base's travel), and its values where the substep starts and ends,
+/// between which the drag of Eq. 19 runs linearly. A drag taken constant per substep would jump
+/// at every substep's end, and the sliding speed and μ with it: where a sliding tip is near
+/// sticking again, the jump decided whether it did, and so where communication steps cut the
+/// slots moved Fx by up to 0.9 % of μ·Fz.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Slip {
+    pub mean_m_per_s: f64,
+    pub start_m_per_s: f64,
+    pub end_m_per_s: f64,
+}
+
+impl Slip {
+    /// The same slip speed all along.
+    pub fn held(slip_m_per_s: f64) -> Slip {
+        Slip {
+            mean_m_per_s: slip_m_per_s,
+            start_m_per_s: slip_m_per_s,
+            end_m_per_s: slip_m_per_s,
         }
     }
 }
@@ -90,14 +129,20 @@ impl TreadElement {
     /// stopped inlining it once the steady march called it from a simpler loop (16 % more
     /// instructions per step).
     #[inline(always)]
-    pub fn step(&mut self, slip_speed: f64, dt: f64, pressure_pa: f64, law: &TreadLaw) {
+    pub fn step(&mut self, slip: Slip, dt: f64, pressure_pa: f64, law: &TreadLaw) {
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
-        let travel = slip_speed * dt;
+        let travel = slip.mean_m_per_s * dt;
         let trial = self.deformation_m + travel;
         let direction = if trial > 0.0 { 1.0 } else { -1.0 };
+        let drag = |slip_speed: f64| (direction * slip_speed).max(0.0);
         if self.slide_direction == direction {
-            let drag = (direction * slip_speed).max(0.0);
-            let u = law.relaxed_sliding_speed(self.sliding_speed_m_per_s, drag, dt, pressure_pa);
+            let u = law.relaxed_sliding_speed(
+                self.sliding_speed_m_per_s,
+                drag(slip.start_m_per_s),
+                drag(slip.end_m_per_s),
+                dt,
+                pressure_pa,
+            );
             let held = law.friction.coefficient(u) * pressure_pa / law.stiffness_n_per_m3;
             if trial.abs() > held {
                 self.sliding_speed_m_per_s = u;
@@ -109,13 +154,20 @@ impl TreadElement {
             if trial.abs() > limit {
                 // Point C inside this substep: slide for the part past the static limit (all of
                 // it when the limit fell under a deformation the ground does not add to).
-                let drag = (direction * slip_speed).max(0.0);
                 let sliding_share = if direction * travel > 0.0 {
                     ((trial.abs() - limit) / travel.abs()).min(1.0)
                 } else {
                     1.0
                 };
-                let u = law.relaxed_sliding_speed(0.0, drag, sliding_share * dt, pressure_pa);
+                let slip_at_c =
+                    slip.end_m_per_s - sliding_share * (slip.end_m_per_s - slip.start_m_per_s);
+                let u = law.relaxed_sliding_speed(
+                    0.0,
+                    drag(slip_at_c),
+                    drag(slip.end_m_per_s),
+                    sliding_share * dt,
+                    pressure_pa,
+                );
                 self.slide_direction = direction;
                 self.sliding_speed_m_per_s = u;
                 // A friction that rises with speed holds more than the trial: keep the trial.
@@ -226,6 +278,8 @@ pub struct Sweep {
     pub phase_end: f64,
     /// Travel-frame wheel-centre speed V [m/s].
     pub speed_m_per_s: f64,
+    /// Travel-frame wheel spin ω ≥ 0 [rad/s].
+    pub omega_rad_per_s: f64,
     /// T of the low-speed damping stress Kx·T·∂e/∂t at a fixed place in the contact [s]; 0
     /// for none. The rate is Eulerian, so it vanishes in the steady state.
     pub damping_s: f64,
@@ -426,14 +480,19 @@ impl TreadState {
         let per_dt = 1.0 / sweep.dt;
         let kx = law.stiffness_n_per_m3;
         let static_limit = law.friction.static_limit();
+        let base_speed = |x: f64| kinematics.base_speed(contact, sweep.omega_rad_per_s, x);
         let n = self.elements.len();
         for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
-            let slip_speed = sweep.speed_m_per_s - (x_start - x_end) * per_dt;
+            let slip = Slip {
+                mean_m_per_s: sweep.speed_m_per_s - (x_start - x_end) * per_dt,
+                start_m_per_s: sweep.speed_m_per_s - base_speed(x_start),
+                end_m_per_s: sweep.speed_m_per_s - base_speed(x_end),
+            };
             let pressure = contact.pressure.at(x_end);
             let before = self.elements[j];
-            self.elements[j].step(slip_speed, sweep.dt, pressure, law);
+            self.elements[j].step(slip, sweep.dt, pressure, law);
             // The field's rate is taken only where the tread sticks on both sides: across a
             // stick/slip boundary the difference is no rate, and it would reverse the stress.
             let behind = self.elements.get(j + 1).copied().unwrap_or(before);
@@ -503,24 +562,30 @@ impl TreadState {
     /// Fills the contact with the steady state of these conditions: one element is marched
     /// from the leading edge a slot per update, as [`TreadState::sweep`] moves it with held
     /// inputs and a held spin, and element j gets its state at node j. `slots_per_s` is the ξ
-    /// rate in slots (> 0).
+    /// rate in slots (> 0), `omega_rad_per_s` ≥ 0 the spin that gives it.
     pub fn march_steady(
         &mut self,
         contact: &Contact,
         kinematics: Kinematics,
         law: &TreadLaw,
         speed_m_per_s: f64,
+        omega_rad_per_s: f64,
         slots_per_s: f64,
     ) {
         self.refresh_nodes(contact, kinematics, law);
         let slot_time = 1.0 / slots_per_s;
+        let slip_at = |x: f64| speed_m_per_s - kinematics.base_speed(contact, omega_rad_per_s, x);
         let mut element = TreadElement::default();
         for j in 0..self.elements.len() {
             self.elements[j] = element;
             let x_start = Self::position(&self.nodes_m, j, 0.0);
             let x_end = Self::position(&self.nodes_m, j, 1.0);
-            let slip_speed = speed_m_per_s - (x_start - x_end) / slot_time;
-            element.step(slip_speed, slot_time, contact.pressure.at(x_end), law);
+            let slip = Slip {
+                mean_m_per_s: speed_m_per_s - (x_start - x_end) / slot_time,
+                start_m_per_s: slip_at(x_start),
+                end_m_per_s: slip_at(x_end),
+            };
+            element.step(slip, slot_time, contact.pressure.at(x_end), law);
         }
         self.phase = 0.0;
     }
@@ -549,7 +614,14 @@ impl TreadState {
             self.elements.copy_from_slice(&self.steady);
             self.phase = 0.0;
         } else {
-            self.march_steady(contact, kinematics, law, sweep.speed_m_per_s, slots_per_s);
+            self.march_steady(
+                contact,
+                kinematics,
+                law,
+                sweep.speed_m_per_s,
+                sweep.omega_rad_per_s,
+                slots_per_s,
+            );
             self.steady.copy_from_slice(&self.elements);
             self.steady_for = Some(key);
         }
@@ -597,17 +669,17 @@ mod tests {
         let law = TreadLaw::new(3e7, &friction);
         let mut e = TreadElement::default();
         // 1 mm of slip under 1 bar sticks: limit is 1e5/3e7 = 3.3 mm.
-        e.step(1.0, 1e-3, 1e5, &law);
+        e.step(Slip::held(1.0), 1e-3, 1e5, &law);
         assert!(!e.is_sliding());
         assert!((e.deformation_m - 1e-3).abs() < 1e-15);
         // 5 mm more passes the limit: it slides with τ = μ(Vs)·p.
-        e.step(1.0, 5e-3, 1e5, &law);
+        e.step(Slip::held(1.0), 5e-3, 1e5, &law);
         assert!(e.is_sliding());
         let mu = friction.coefficient(e.sliding_speed_m_per_s);
         assert!((e.deformation_m * 3e7 - mu * 1e5).abs() < 1e-6);
         // Slip reversed: it sticks and keeps its deformation.
         let kept = e.deformation_m;
-        e.step(-0.5, 1e-4, 1e5, &law);
+        e.step(Slip::held(-0.5), 1e-4, 1e5, &law);
         assert!(!e.is_sliding());
         assert!((e.deformation_m - (kept - 0.5e-4)).abs() < 1e-15);
     }
@@ -626,7 +698,7 @@ mod tests {
         };
         let dt = 1e-6;
         for _ in 0..40 {
-            e.step(6.0, dt, p, &law);
+            e.step(Slip::held(6.0), dt, p, &law);
         }
         let t = 40.0 * dt;
         let expected = 6.0 * (1.0 - (-3e7 * t / (0.005 * p)).exp());
