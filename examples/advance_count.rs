@@ -1,6 +1,7 @@
 //! Instruction counts for `valgrind --tool=callgrind` (`cargo xtask bench` runs it):
-//! 1000 × advance(1 ms) at V = 30 m/s, N = 40, with held inputs on a prescribed wheel
-//! (`held`, the default) or the benchmarks' ABS-like inputs on an integrated wheel (`abs`).
+//! 1000 × (advance(1 ms) + report()) at V = 30 m/s, N = 40 (a step and the outputs the FMU computes
+//! for its first fmi2GetReal), with held inputs on a prescribed wheel (`held`, the default) or the
+//! benchmarks' ABS-like inputs on an integrated wheel (`abs`).
 #[path = "../benches/workload/cases.rs"]
 mod workload;
 
@@ -23,9 +24,10 @@ fn main() {
     };
     let mut m = ContactModel::new(p, &base, Start::Steady).unwrap();
     let mut brake = AbsLike::new();
+    let mut report = m.report();
     for _ in 0..1000 {
         let inputs = if abs {
-            let (load_n, brake_torque_nm) = brake.next(m.report().slip);
+            let (load_n, brake_torque_nm) = brake.next(report.slip);
             Inputs {
                 load_n,
                 brake_torque_nm,
@@ -35,6 +37,7 @@ fn main() {
             base
         };
         m.advance(STEP_S, &inputs).unwrap();
+        report = m.report();
     }
-    println!("{}", m.report().longitudinal_force_n);
+    println!("{}", report.longitudinal_force_n);
 }

@@ -47,12 +47,24 @@ impl Kinematics {
     /// V1(x) for a wheel spinning at ω ≥ 0 in the travel frame.
     #[inline]
     pub fn base_speed(self, contact: &Contact, omega_rad_per_s: f64, x_m: f64) -> f64 {
+        self.base_speed_law(contact, omega_rad_per_s).at(x_m)
+    }
+
+    /// V1(x) as c0 + c2·x², its coefficients computed once for a sweep of the tread.
+    #[inline]
+    pub fn base_speed_law(self, contact: &Contact, omega_rad_per_s: f64) -> BaseSpeed {
         match self {
             Kinematics::RigidRotation => {
                 let h = contact.loaded_radius_m;
-                omega_rad_per_s * (h * h + x_m * x_m) / h
+                BaseSpeed {
+                    at_centre_m_per_s: omega_rad_per_s * h,
+                    curvature_per_m_s: omega_rad_per_s / h,
+                }
             }
-            Kinematics::ConstantSpeed => omega_rad_per_s * contact.free_rolling_radius_m,
+            Kinematics::ConstantSpeed => BaseSpeed {
+                at_centre_m_per_s: omega_rad_per_s * contact.free_rolling_radius_m,
+                curvature_per_m_s: 0.0,
+            },
         }
     }
 
@@ -78,6 +90,20 @@ impl Kinematics {
             }
             Kinematics::ConstantSpeed => x_m / a,
         }
+    }
+}
+
+/// V1(x) = c0 + c2·x² (Eq. 6 for the rigid rotation, ω·(h² + x²)/h; c2 = 0 for the brush).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseSpeed {
+    pub at_centre_m_per_s: f64,
+    pub curvature_per_m_s: f64,
+}
+
+impl BaseSpeed {
+    #[inline(always)]
+    pub fn at(&self, x_m: f64) -> f64 {
+        self.at_centre_m_per_s + self.curvature_per_m_s * (x_m * x_m)
     }
 }
 

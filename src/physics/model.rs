@@ -6,7 +6,7 @@ use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::math;
 use super::pressure::PressureShape;
-use super::tread::{Sweep, TreadElement, TreadLaw, TreadState};
+use super::tread::{Integrals, Sweep, TreadElement, TreadLaw, TreadState};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
@@ -853,18 +853,20 @@ impl ContactModel {
     pub fn report(&self) -> ContactReport {
         let c = &self.contact;
         let kx = self.params.tread_stiffness_n_per_m3;
-        let fx = self.longitudinal_force_n();
         let omega = self.wheel_speed_rad_per_s;
         let v = self.inputs.speed_m_per_s;
         let a = c.half_length_m;
         let elements = self.tread.elements();
+        // Fx's quadrature in the same pass, in the same order as TreadState::integrals.
+        let mut integrals = Integrals::default();
         let mut stuck_length = 0.0;
         let mut power = 0.0;
         let mut max_slide: f64 = 0.0;
         let mut last_stuck = None;
         let mut total_weight = 0.0;
-        self.tread.for_each_weight(|j, _, width| {
+        self.tread.for_each_weight(|j, x, width| {
             let e = &elements[j];
+            integrals.add(e, kx, c.pressure.at(x), width);
             total_weight += width;
             if e.is_sliding() {
                 power += (kx * e.deformation_m * e.sliding_velocity()).abs() * width;
@@ -874,6 +876,7 @@ impl ContactModel {
                 last_stuck = Some(j);
             }
         });
+        let fx = self.direction * integrals.force_n(c.load_n);
         // C starts the sliding zone that reaches the trailing edge: half-way past the last
         // stuck element, the leading edge if none sticks, the trailing edge if the last sticks.
         let n = elements.len();

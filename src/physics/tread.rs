@@ -260,6 +260,13 @@ pub struct Integrals {
 }
 
 impl Integrals {
+    /// Adds one quadrature point: an element with the pressure at its place and its weight.
+    #[inline(always)]
+    pub fn add(&mut self, element: &TreadElement, kx: f64, pressure_pa: f64, weight_m: f64) {
+        self.stress_n_per_m += element.stress_pa(kx) * weight_m;
+        self.pressure_n_per_m += pressure_pa * weight_m;
+    }
+
     /// Fx in the travel frame: −wc·∫τ dx, with the quadrature scaled so that it carries
     /// exactly Fz (wc·∫p dx = Fz). Each element holds |τ| ≤ μ·p, so |Fx| ≤ μ·Fz exactly.
     pub fn force_n(&self, load_n: f64) -> f64 {
@@ -480,15 +487,15 @@ impl TreadState {
         let per_dt = 1.0 / sweep.dt;
         let kx = law.stiffness_n_per_m3;
         let static_limit = law.friction.static_limit();
-        let base_speed = |x: f64| kinematics.base_speed(contact, sweep.omega_rad_per_s, x);
+        let base_speed = kinematics.base_speed_law(contact, sweep.omega_rad_per_s);
         let n = self.elements.len();
         for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
             let slip = Slip {
                 mean_m_per_s: sweep.speed_m_per_s - (x_start - x_end) * per_dt,
-                start_m_per_s: sweep.speed_m_per_s - base_speed(x_start),
-                end_m_per_s: sweep.speed_m_per_s - base_speed(x_end),
+                start_m_per_s: sweep.speed_m_per_s - base_speed.at(x_start),
+                end_m_per_s: sweep.speed_m_per_s - base_speed.at(x_end),
             };
             let pressure = contact.pressure.at(x_end);
             let before = self.elements[j];
@@ -552,10 +559,7 @@ impl TreadState {
     /// ∫τ dx and ∫p dx with the trapezoid over the elements' current positions.
     pub fn integrals(&self, contact: &Contact, kx: f64) -> Integrals {
         let mut sums = Integrals::default();
-        self.for_each_weight(|j, x, w| {
-            sums.stress_n_per_m += self.elements[j].stress_pa(kx) * w;
-            sums.pressure_n_per_m += contact.pressure.at(x) * w;
-        });
+        self.for_each_weight(|j, x, w| sums.add(&self.elements[j], kx, contact.pressure.at(x), w));
         sums
     }
 
@@ -574,7 +578,8 @@ impl TreadState {
     ) {
         self.refresh_nodes(contact, kinematics, law);
         let slot_time = 1.0 / slots_per_s;
-        let slip_at = |x: f64| speed_m_per_s - kinematics.base_speed(contact, omega_rad_per_s, x);
+        let base_speed = kinematics.base_speed_law(contact, omega_rad_per_s);
+        let slip_at = |x: f64| speed_m_per_s - base_speed.at(x);
         let mut element = TreadElement::default();
         for j in 0..self.elements.len() {
             self.elements[j] = element;

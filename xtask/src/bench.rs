@@ -24,7 +24,7 @@ pub fn bench(fmu: &Path) -> Result {
     Ok(())
 }
 
-/// Instructions of 1000 × advance(1 ms) (examples/advance_count.rs) under callgrind.
+/// Instructions of 1000 × (advance(1 ms) + report()) (examples/advance_count.rs) under callgrind.
 fn callgrind(case: &str) -> Result<u64> {
     run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
     let out = root().join("target").join(format!("callgrind.{case}.out"));
@@ -89,7 +89,7 @@ fn table(held_instructions: u64, abs_instructions: u64) -> Result<String> {
     t += &format!(
         "\nOne Magic Formula evaluation: {mf_core:.1} ns (the × figures are multiples of it). \
          fmi2GetReal, one scalar, cached: {:.0} ns; all 15 scalar outputs: {:.0} ns.\n\
-         callgrind, 1000 × advance(1 ms) at V = 30 m/s, N = 40: {:.1} M instructions held, \
+         callgrind, 1000 × (advance(1 ms) + outputs) at V = 30 m/s, N = 40: {:.1} M instructions held, \
          {:.1} M ABS-like.\n",
         median_ns("abi_get", "one_scalar_cached")?,
         median_ns("abi_get", "all_15_scalars_cached")?,
