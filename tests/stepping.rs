@@ -1,7 +1,7 @@
 //! The periodic stepping against the slot-limited reference (the speed issue): held inputs on
 //! a prescribed wheel over the envelope grid of tests/envelope.rs, stepped at 1 ms and 10 ms,
-//! Fx compared at every communication point, in % of μ·Fz. A transient (a slip step, then
-//! held inputs) checks the hand-over from slot-by-slot stepping to the periodic shortcut.
+//! Fx compared at every communication point, in % of μ·Fz. Slip steps over the same grid (from
+//! each slip to the next) check the hand-over from slot-by-slot stepping to the shortcut.
 //! The worst figures are printed (`cargo test --release --test stepping -- --nocapture`) and
 //! quoted in the README.
 
@@ -53,28 +53,27 @@ fn worst_difference(
     worst
 }
 
-#[test]
-fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
-    for h in [1e-3, 1e-2] {
-        let (mut worst, mut points) = (0.0f64, 0);
-        let mut worst_at = String::new();
-        for kinematics in KINEMATICS {
-            for law in LAWS {
-                for scale in ROAD_SCALES {
-                    let fast = stepped(kinematics, law, scale, Stepping::Periodic);
-                    let reference = stepped(kinematics, law, scale, Stepping::SlotLimited);
-                    for load in LOADS_N {
-                        for pa in PRESSURES_PA {
-                            for v in SPEEDS_M_PER_S {
-                                for s in SLIPS {
-                                    let inputs = at_slip(&fast, load, pa, v, s);
-                                    let d =
-                                        worst_difference(&fast, &reference, &inputs, &inputs, h);
-                                    points += 1;
-                                    if d > worst {
-                                        worst = d;
-                                        worst_at = format!("{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s}");
-                                    }
+/// The worst difference over the grid at steps `h`, each point from the steady state at its
+/// slip to the slip `then(k)` of the grid's k-th slip: (worst, where, points).
+fn worst_over_the_grid(h: f64, then: impl Fn(usize) -> f64) -> (f64, String, usize) {
+    let (mut worst, mut points) = (0.0f64, 0);
+    let mut worst_at = String::new();
+    for kinematics in KINEMATICS {
+        for law in LAWS {
+            for scale in ROAD_SCALES {
+                let fast = stepped(kinematics, law, scale, Stepping::Periodic);
+                let reference = stepped(kinematics, law, scale, Stepping::SlotLimited);
+                for load in LOADS_N {
+                    for pa in PRESSURES_PA {
+                        for v in SPEEDS_M_PER_S {
+                            for (k, s) in SLIPS.iter().enumerate() {
+                                let first = at_slip(&fast, load, pa, v, *s);
+                                let next = at_slip(&fast, load, pa, v, then(k));
+                                let d = worst_difference(&fast, &reference, &first, &next, h);
+                                points += 1;
+                                if d > worst {
+                                    worst = d;
+                                    worst_at = format!("{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s} -> {}", then(k));
                                 }
                             }
                         }
@@ -82,6 +81,14 @@ fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
                 }
             }
         }
+    }
+    (worst, worst_at, points)
+}
+
+#[test]
+fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
+    for h in [1e-3, 1e-2] {
+        let (worst, worst_at, points) = worst_over_the_grid(h, |k| SLIPS[k]);
         println!(
             "h = {h} s, {points} points: worst {:.3} % of mu*Fz ({worst_at})",
             100.0 * worst
@@ -91,30 +98,16 @@ fn periodic_stepping_follows_the_slot_limited_reference_over_the_envelope() {
 }
 
 #[test]
-fn after_a_slip_step_the_periodic_stepping_takes_over_where_the_reference_settles() {
-    let mut worst: f64 = 0.0;
-    for kinematics in KINEMATICS {
-        for law in LAWS {
-            for (scale, v) in [(1.0, 30.0), (0.3, 60.0), (0.6, 10.0)] {
-                let fast = stepped(kinematics, law, scale, Stepping::Periodic);
-                let reference = stepped(kinematics, law, scale, Stepping::SlotLimited);
-                for (s0, s1) in [(0.02, 0.15), (0.15, -0.05), (0.0, 1.0), (0.3, 0.01)] {
-                    let first = at_slip(&fast, 3000.0, 2e5, v, s0);
-                    let then = at_slip(&fast, 3000.0, 2e5, v, s1);
-                    for h in [1e-3, 1e-2] {
-                        let d = worst_difference(&fast, &reference, &first, &then, h);
-                        worst = worst.max(d);
-                        assert!(
-                            d <= 0.002,
-                            "{kinematics:?} {law:?} {scale} {v} {s0}->{s1} h {h}: {d}"
-                        );
-                    }
-                }
-            }
-        }
+fn after_slip_steps_over_the_envelope_the_periodic_shortcut_takes_over_where_the_reference_settles()
+{
+    // From the steady state at one slip of the grid to the next one: the tread crosses the
+    // contact slot by slot until the periodic shortcut takes over, a transit later.
+    for h in [1e-3, 1e-2] {
+        let (worst, worst_at, points) = worst_over_the_grid(h, |k| SLIPS[(k + 1) % SLIPS.len()]);
+        println!(
+            "slip steps, h = {h} s, {points} points: worst {:.3} % of mu*Fz ({worst_at})",
+            100.0 * worst
+        );
+        assert!(worst <= 0.002, "h = {h}: {worst} at {worst_at}");
     }
-    println!(
-        "slip steps: worst periodic vs slot-limited {:.3} % of mu*Fz",
-        100.0 * worst
-    );
 }

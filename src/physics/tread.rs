@@ -418,6 +418,8 @@ impl TreadState {
         let theta = self.phase;
         let spacing = self.spacing();
         let fresh = TreadElement::default();
+        // One atan(a/h) for the whole remap, not one per element.
+        let xi_old = kinematics.xi_map(old);
         for j in 0..n {
             let x = Self::position(&self.nodes_m, j, theta);
             if x.abs() >= old.half_length_m {
@@ -426,7 +428,7 @@ impl TreadState {
             }
             // Old element k sat at fractional index k + θ; the edges at 0 and N are undeformed
             // (the leading edge) or carry no stress (the trailing edge, p = 0).
-            let g = ((1.0 - kinematics.xi(old, x)) / spacing).clamp(0.0, n as f64);
+            let g = ((1.0 - xi_old.at(x)) / spacing).clamp(0.0, n as f64);
             let (lower, upper, weight) = if g < theta {
                 (
                     fresh,
@@ -441,7 +443,8 @@ impl TreadState {
                     (g - (n - 1) as f64 - theta) / (1.0 - theta).max(f64::MIN_POSITIVE),
                 )
             } else {
-                let k = ((g - theta).floor() as usize).min(n - 2);
+                // g − θ ≥ 0 here: the cast truncates, which is the floor.
+                let k = ((g - theta) as usize).min(n - 2);
                 (self.scratch[k], self.scratch[k + 1], g - theta - k as f64)
             };
             let nearer = if weight < 0.5 { lower } else { upper };
