@@ -19,7 +19,7 @@ use super::state::MachineState;
 use crate::physics::{ContactModel, Inputs};
 
 pub const MAGIC: &[u8; 4] = b"BCST";
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 4 + 4 + 38 + 8;
 
 /// Everything that makes an instance continue the way it would have: the state machine,
