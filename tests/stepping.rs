@@ -54,9 +54,10 @@ fn worst_difference(
 }
 
 /// The worst difference over the grid at steps `h`, each point from the steady state at its
-/// slip to the slip `then(k)` of the grid's k-th slip: (worst, where, points).
+/// slip to the slip `then(k)` of the grid's k-th slip: (worst, where, points). Also asserts that
+/// the shortcut was taken: where it is, the two schemes differ (by rounding at least).
 fn worst_over_the_grid(h: f64, then: impl Fn(usize) -> f64) -> (f64, String, usize) {
-    let (mut worst, mut points) = (0.0f64, 0);
+    let (mut worst, mut points, mut differing) = (0.0f64, 0, 0);
     let mut worst_at = String::new();
     for kinematics in KINEMATICS {
         for law in LAWS {
@@ -71,6 +72,7 @@ fn worst_over_the_grid(h: f64, then: impl Fn(usize) -> f64) -> (f64, String, usi
                                 let next = at_slip(&fast, load, pa, v, then(k));
                                 let d = worst_difference(&fast, &reference, &first, &next, h);
                                 points += 1;
+                                differing += usize::from(d > 0.0);
                                 if d > worst {
                                     worst = d;
                                     worst_at = format!("{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s} -> {}", then(k));
@@ -82,6 +84,11 @@ fn worst_over_the_grid(h: f64, then: impl Fn(usize) -> f64) -> (f64, String, usi
             }
         }
     }
+    // Below 3 m/s (a quarter of the grid) both step slot by slot; above, the shortcut runs.
+    assert!(
+        differing >= points / 2,
+        "the schemes differ at {differing} of {points} points only"
+    );
     (worst, worst_at, points)
 }
 
