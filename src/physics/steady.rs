@@ -6,7 +6,7 @@
 
 use super::error::ContactError;
 use super::geometry::Contact;
-use super::kinematics::xi_rate;
+use super::kinematics::{xi_rate, BaseSpeed};
 use super::model::{Inputs, ModelParams};
 use super::tread::{Slip, TreadElement, TreadLaw};
 
@@ -95,6 +95,9 @@ pub fn solve_into(
         contact,
         omega: direction * omega,
         speed: direction * inputs.speed_m_per_s,
+        base_speed: params
+            .kinematics
+            .base_speed_law(&contact, direction * omega),
     };
     let m = out.intervals();
     out.totals = SteadyTotals::default();
@@ -115,8 +118,7 @@ pub fn solve_into(
     for k in 0..=m {
         let x = out.x_m[k];
         out.pressure_pa[k] = contact.pressure.at(x);
-        out.slip_speed_m_per_s[k] =
-            march.speed - params.kinematics.base_speed(&contact, march.omega, x);
+        out.slip_speed_m_per_s[k] = march.speed - march.base_speed.at(x);
     }
     let breakaway = if march.omega > 0.0 {
         march.rolling(out)
@@ -195,20 +197,13 @@ struct March<'a> {
     contact: Contact,
     omega: f64,
     speed: f64,
+    /// V1(x) at this spin.
+    base_speed: BaseSpeed,
 }
 
 impl March<'_> {
     fn law(&self) -> TreadLaw<'_> {
         TreadLaw::new(self.params.tread_stiffness_n_per_m3, &self.params.friction)
-    }
-
-    /// V − V1(x) (Eq. 6–8).
-    fn slip_at(&self, x_m: f64) -> f64 {
-        self.speed
-            - self
-                .params
-                .kinematics
-                .base_speed(&self.contact, self.omega, x_m)
     }
 
     /// Eq. 13 from a point where the element stuck with deformation e_ref: s = e_ref +
@@ -270,22 +265,15 @@ impl March<'_> {
                 };
                 let dt_c = (xi_c - xi) / xi_rate(&self.contact, self.omega);
                 if dt_c > 0.0 {
-                    let slip = Slip {
-                        mean_m_per_s: self.speed - (x_c - out.x_m[k]) / dt_c,
-                        start_m_per_s: self.slip_at(x_c),
-                        end_m_per_s: self.slip_at(out.x_m[k]),
-                    };
+                    let slip = Slip::along(self.speed, &self.base_speed, x_c, out.x_m[k], dt_c);
                     element.step(slip, dt_c, out.pressure_pa[k], &law);
                 }
                 out.breakaway_x_m[k] = x_c;
                 out.breakaway_stress_pa[k] = stress_c;
                 last_breakaway = Some(Breakaway { x_m: x_c });
             } else {
-                let slip = Slip {
-                    mean_m_per_s: self.speed - (out.x_m[k - 1] - out.x_m[k]) / dt,
-                    start_m_per_s: self.slip_at(out.x_m[k - 1]),
-                    end_m_per_s: self.slip_at(out.x_m[k]),
-                };
+                let slip =
+                    Slip::along(self.speed, &self.base_speed, out.x_m[k - 1], out.x_m[k], dt);
                 element.step(slip, dt, out.pressure_pa[k], &law);
             }
             stuck = (!element.is_sliding()).then_some(Stuck {

@@ -6,7 +6,7 @@
 
 use super::friction::{FrictionLaw, FrictionParams};
 use super::geometry::Contact;
-use super::kinematics::Kinematics;
+use super::kinematics::{BaseSpeed, Kinematics};
 use super::math;
 
 /// One element's state.
@@ -92,6 +92,23 @@ pub struct Slip {
 }
 
 impl Slip {
+    /// Along a move from `x_start_m` to `x_end_m` in `dt` (> 0), travel frame: V minus the
+    /// base's mean speed over the move, and V − V1(x) at its ends.
+    #[inline(always)]
+    pub fn along(
+        speed_m_per_s: f64,
+        base_speed: &BaseSpeed,
+        x_start_m: f64,
+        x_end_m: f64,
+        dt: f64,
+    ) -> Slip {
+        Slip {
+            mean_m_per_s: speed_m_per_s - (x_start_m - x_end_m) / dt,
+            start_m_per_s: speed_m_per_s - base_speed.at(x_start_m),
+            end_m_per_s: speed_m_per_s - base_speed.at(x_end_m),
+        }
+    }
+
     /// The same slip speed all along.
     pub fn held(slip_m_per_s: f64) -> Slip {
         Slip {
@@ -495,11 +512,7 @@ impl TreadState {
         for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
             let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
-            let slip = Slip {
-                mean_m_per_s: sweep.speed_m_per_s - (x_start - x_end) * per_dt,
-                start_m_per_s: sweep.speed_m_per_s - base_speed.at(x_start),
-                end_m_per_s: sweep.speed_m_per_s - base_speed.at(x_end),
-            };
+            let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
             let pressure = contact.pressure.at(x_end);
             let before = self.elements[j];
             self.elements[j].step(slip, sweep.dt, pressure, law);
@@ -582,17 +595,12 @@ impl TreadState {
         self.refresh_nodes(contact, kinematics, law);
         let slot_time = 1.0 / slots_per_s;
         let base_speed = kinematics.base_speed_law(contact, omega_rad_per_s);
-        let slip_at = |x: f64| speed_m_per_s - base_speed.at(x);
         let mut element = TreadElement::default();
         for j in 0..self.elements.len() {
             self.elements[j] = element;
             let x_start = Self::position(&self.nodes_m, j, 0.0);
             let x_end = Self::position(&self.nodes_m, j, 1.0);
-            let slip = Slip {
-                mean_m_per_s: speed_m_per_s - (x_start - x_end) / slot_time,
-                start_m_per_s: slip_at(x_start),
-                end_m_per_s: slip_at(x_end),
-            };
+            let slip = Slip::along(speed_m_per_s, &base_speed, x_start, x_end, slot_time);
             element.step(slip, slot_time, contact.pressure.at(x_end), law);
         }
         self.phase = 0.0;
