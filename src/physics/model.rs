@@ -6,7 +6,7 @@ use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::math;
 use super::pressure::PressureShape;
-use super::tread::{Integrals, Sweep, TreadElement, TreadLaw, TreadState};
+use super::tread::{Sweep, TreadElement, TreadLaw, TreadState, TreadSummary};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
@@ -654,6 +654,8 @@ impl ContactModel {
             let on_road = p.on_road(&inputs);
             let law = on_road.tread_law();
             let substep;
+            // What the substep leaves, when its move takes the quadrature on the way.
+            let mut swept: Option<TreadSummary> = None;
             if !contact.is_loaded() {
                 self.tread.unload();
                 substep = remaining.min(max_substep);
@@ -732,17 +734,15 @@ impl ContactModel {
                     omega_rad_per_s: self.direction * omega,
                     damping_s: p.damping.at(mid.speed_m_per_s),
                 };
-                self.tread.sweep(&contact, p.kinematics, &law, sweep);
+                swept = Some(self.tread.sweep(&contact, p.kinematics, &law, sweep));
             }
             // Only an integrated wheel needs the force inside the step.
             self.wheel_speed_rad_per_s = match p.wheel.mode {
                 WheelMode::Prescribed => omega,
                 WheelMode::Integrated => {
-                    let force = self.direction
-                        * self
-                            .tread
-                            .integrals(&contact, law.stiffness_n_per_m3)
-                            .force_n(contact.load_n);
+                    let summary = swept
+                        .unwrap_or_else(|| self.tread.summary(&contact, law.stiffness_n_per_m3));
+                    let force = self.direction * summary.integrals.force_n(contact.load_n);
                     wheel::spin(
                         omega,
                         -force * contact.loaded_radius_m + inputs.drive_torque_nm,
@@ -842,7 +842,8 @@ impl ContactModel {
         self.direction
             * self
                 .tread
-                .integrals(&self.contact, self.params.tread_stiffness_n_per_m3)
+                .summary(&self.contact, self.params.tread_stiffness_n_per_m3)
+                .integrals
                 .force_n(self.contact.load_n)
     }
 
@@ -857,30 +858,12 @@ impl ContactModel {
         let v = self.inputs.speed_m_per_s;
         let a = c.half_length_m;
         let elements = self.tread.elements();
-        // Fx's quadrature in the same pass, in the same order as TreadState::integrals.
-        let mut integrals = Integrals::default();
-        let mut stuck_length = 0.0;
-        let mut power = 0.0;
-        let mut max_slide: f64 = 0.0;
-        let mut last_stuck = None;
-        let mut total_weight = 0.0;
-        self.tread.for_each_weight(|j, x, width| {
-            let e = &elements[j];
-            integrals.add(e, kx, c.pressure.at(x), width);
-            total_weight += width;
-            if e.is_sliding() {
-                power += (kx * e.deformation_m * e.sliding_velocity()).abs() * width;
-                max_slide = max_slide.max(e.sliding_speed_m_per_s);
-            } else {
-                stuck_length += width;
-                last_stuck = Some(j);
-            }
-        });
-        let fx = self.direction * integrals.force_n(c.load_n);
+        let summary = self.tread.summary(c, kx);
+        let fx = self.direction * summary.integrals.force_n(c.load_n);
         // C starts the sliding zone that reaches the trailing edge: half-way past the last
         // stuck element, the leading edge if none sticks, the trailing edge if the last sticks.
         let n = elements.len();
-        let breakaway_travel = match last_stuck {
+        let breakaway_travel = match summary.last_stuck {
             None => a,
             Some(j) if j + 1 == n => -a,
             Some(j) => self.tread.x_at_index(j as f64 + self.tread.phase() + 0.5),
@@ -911,13 +894,13 @@ impl ContactModel {
             } else {
                 0.0
             },
-            adhesion_fraction: if total_weight > 0.0 {
-                stuck_length / total_weight
+            adhesion_fraction: if summary.total_width_m > 0.0 {
+                summary.stuck_width_m / summary.total_width_m
             } else {
                 0.0
             },
-            max_sliding_speed_m_per_s: max_slide,
-            friction_power_w: c.width_m * power,
+            max_sliding_speed_m_per_s: summary.max_sliding_speed_m_per_s,
+            friction_power_w: c.width_m * summary.friction_power_w_per_m,
         }
     }
 

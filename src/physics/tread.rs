@@ -246,6 +246,9 @@ pub struct TreadState {
     /// [`TreadState::steady_moved_to`], a function of its key.
     steady: Vec<TreadElement>,
     steady_for: Option<SteadyKey>,
+    /// What the last sweep left, for the outputs; `None` after any other change. A function
+    /// of the state, outside its equality like the caches above.
+    summary: Option<TreadSummary>,
 }
 
 /// The conditions a steady march depends on.
@@ -295,6 +298,40 @@ impl Integrals {
     }
 }
 
+/// What the outputs need from the tread in its present place, in one pass over the elements
+/// (the quadrature of [`Integrals`] plus the stick/slip measures).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TreadSummary {
+    pub integrals: Integrals,
+    /// Quadrature width of the elements that stick, and of all [m].
+    pub stuck_width_m: f64,
+    pub total_width_m: f64,
+    /// ∫|τ·Vs| dx [W/m].
+    pub friction_power_w_per_m: f64,
+    pub max_sliding_speed_m_per_s: f64,
+    /// The stuck element nearest the trailing edge.
+    pub last_stuck: Option<usize>,
+}
+
+impl TreadSummary {
+    /// Adds element `j`, with the pressure at its place and its quadrature weight.
+    #[inline(always)]
+    fn add(&mut self, j: usize, element: &TreadElement, kx: f64, pressure_pa: f64, weight_m: f64) {
+        self.integrals.add(element, kx, pressure_pa, weight_m);
+        self.total_width_m += weight_m;
+        if element.is_sliding() {
+            self.friction_power_w_per_m +=
+                (kx * element.deformation_m * element.sliding_velocity()).abs() * weight_m;
+            self.max_sliding_speed_m_per_s = self
+                .max_sliding_speed_m_per_s
+                .max(element.sliding_speed_m_per_s);
+        } else {
+            self.stuck_width_m += weight_m;
+            self.last_stuck = Some(j);
+        }
+    }
+}
+
 /// Where one substep takes the elements.
 #[derive(Debug, Clone, Copy)]
 pub struct Sweep {
@@ -319,6 +356,7 @@ impl Clone for TreadState {
             scratch: self.scratch.clone(),
             steady: self.steady.clone(),
             steady_for: self.steady_for,
+            summary: self.summary,
         }
     }
 
@@ -331,6 +369,7 @@ impl Clone for TreadState {
         self.scratch.clone_from(&source.scratch);
         self.steady.clone_from(&source.steady);
         self.steady_for = source.steady_for;
+        self.summary = source.summary;
     }
 }
 
@@ -346,6 +385,7 @@ impl TreadState {
             scratch: vec![TreadElement::default(); n],
             steady: vec![TreadElement::default(); n],
             steady_for: None,
+            summary: None,
         }
     }
 
@@ -358,6 +398,7 @@ impl TreadState {
             scratch: vec![TreadElement::default(); element_count],
             steady: vec![TreadElement::default(); element_count],
             steady_for: None,
+            summary: None,
         }
     }
 
@@ -385,12 +426,14 @@ impl TreadState {
     /// Every element undeformed and stuck, as after lift-off.
     pub fn unload(&mut self) {
         self.elements.fill(TreadElement::default());
+        self.summary = None;
     }
 
     /// Re-expresses the state for the opposite travel direction: the same physical tread,
     /// mirrored (order reversed, deformations negated, θ → 1 − θ).
     pub fn mirror(&mut self) {
         self.elements.reverse();
+        self.summary = None;
         for e in &mut self.elements {
             e.deformation_m = -e.deformation_m;
             e.slide_direction = -e.slide_direction;
@@ -415,6 +458,7 @@ impl TreadState {
             return;
         }
         let previous = self.nodes_for;
+        self.summary = None;
         kinematics.fill_nodes(contact, &mut self.nodes_m);
         self.nodes_for = Some((*contact, kinematics));
         if let Some((old, old_kinematics)) = previous {
@@ -486,21 +530,23 @@ impl TreadState {
         Self::position(&self.nodes_m, k, f - k as f64)
     }
 
-    /// x of element j at phase θ; nodes are close enough for linear interpolation, and at
-    /// θ = 0 or 1 this is the node itself, so stuck deformations telescope exactly.
+    /// x of element j at phase θ; nodes are close enough for linear interpolation. Written so
+    /// that θ = 0 and θ = 1 give the nodes themselves to the bit: stuck deformations telescope
+    /// exactly, and a sweep that ends on a node puts its elements where the next one starts.
     #[inline]
     fn position(nodes: &[f64], j: usize, phase: f64) -> f64 {
-        nodes[j] + phase * (nodes[j + 1] - nodes[j])
+        nodes[j] * (1.0 - phase) + nodes[j + 1] * phase
     }
 
-    /// Moves every element through one substep.
+    /// Moves every element through one substep, and returns the summary of where they end (kept
+    /// for the outputs): the quadrature in the same pass, as [`TreadState::summary`] takes it.
     pub fn sweep(
         &mut self,
         contact: &Contact,
         kinematics: Kinematics,
         law: &TreadLaw,
         sweep: Sweep,
-    ) {
+    ) -> TreadSummary {
         self.refresh_nodes(contact, kinematics, law);
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
@@ -509,18 +555,39 @@ impl TreadState {
         let static_limit = law.friction.static_limit();
         let base_speed = kinematics.base_speed_law(contact, sweep.omega_rad_per_s);
         let n = self.elements.len();
+        // Ending on a node, the elements move up one place and a fresh one enters at the
+        // leading edge: the summary counts them where they will be (the trapezoid of
+        // for_each_weight, its points in the same order).
+        let shifts = sweep.phase_end >= 1.0;
+        let leading_edge = self.nodes_m[0];
+        let trailing_edge = self.nodes_m[n];
+        let mut summary = TreadSummary::default();
+        let mut x_end_before = leading_edge;
+        let mut x_end_next = Self::position(&self.nodes_m, 0, sweep.phase_end);
+        if shifts {
+            let weight = 0.5 * (leading_edge - x_end_next);
+            let pressure = contact.pressure.at(leading_edge);
+            summary.add(0, &TreadElement::default(), kx, pressure, weight);
+        }
         for j in 0..n {
             let x_start = Self::position(&self.nodes_m, j, phase_start);
-            let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
+            let x_end = x_end_next;
+            x_end_next = if j + 1 < n {
+                Self::position(&self.nodes_m, j + 1, sweep.phase_end)
+            } else {
+                trailing_edge
+            };
             let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
             let pressure = contact.pressure.at(x_end);
             let before = self.elements[j];
             self.elements[j].step(slip, sweep.dt, pressure, law);
             // The field's rate is taken only where the tread sticks on both sides: across a
             // stick/slip boundary the difference is no rate, and it would reverse the stress.
-            let behind = self.elements.get(j + 1).copied().unwrap_or(before);
-            let sticking = !before.is_sliding() && !behind.is_sliding();
-            let damping = if !sticking || sweep.damping_s <= 0.0 || self.elements[j].is_sliding() {
+            let damping = if sweep.damping_s <= 0.0
+                || self.elements[j].is_sliding()
+                || before.is_sliding()
+                || self.elements.get(j + 1).is_some_and(|e| e.is_sliding())
+            {
                 0.0
             } else if sweep.dt < MIN_RATE_SUBSTEP_S {
                 // Positions differ by rounding only: no rate to take, the stress stays.
@@ -530,7 +597,7 @@ impl TreadState {
                 // the old j and the old j + 1 (not stepped yet; the material moves toward
                 // the trailing edge).
                 let old = before.deformation_m;
-                let behind = behind.deformation_m;
+                let behind = self.elements.get(j + 1).map_or(old, |e| e.deformation_m);
                 let field_before = old + moved * (behind - old);
                 let rate = (self.elements[j].deformation_m - field_before) * per_dt;
                 let elastic = kx * self.elements[j].deformation_m;
@@ -539,15 +606,28 @@ impl TreadState {
                 (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
             };
             self.elements[j].damping_stress_pa = damping;
+            // The last element leaves at a shift.
+            if !(shifts && j + 1 == n) {
+                let weight = 0.5 * (x_end_before - x_end_next);
+                summary.add(
+                    j + usize::from(shifts),
+                    &self.elements[j],
+                    kx,
+                    pressure,
+                    weight,
+                );
+            }
+            x_end_before = x_end;
         }
-        if sweep.phase_end >= 1.0 {
-            let last = self.elements.len() - 1;
-            self.elements.copy_within(0..last, 1);
+        if shifts {
+            self.elements.copy_within(0..n - 1, 1);
             self.elements[0] = TreadElement::default();
             self.phase = 0.0;
         } else {
             self.phase = sweep.phase_end;
         }
+        self.summary = Some(summary);
+        summary
     }
 
     /// Trapezoid weights over where the elements are, with the edges as end points (x = ±a,
@@ -572,10 +652,24 @@ impl TreadState {
         }
     }
 
-    /// ∫τ dx and ∫p dx with the trapezoid over the elements' current positions.
-    pub fn integrals(&self, contact: &Contact, kx: f64) -> Integrals {
-        let mut sums = Integrals::default();
-        self.for_each_weight(|j, x, w| sums.add(&self.elements[j], kx, contact.pressure.at(x), w));
+    /// The summary of the elements where they are, on `contact` (the one the nodes are for):
+    /// the last sweep's when nothing changed since, taken afresh otherwise.
+    pub fn summary(&self, contact: &Contact, kx: f64) -> TreadSummary {
+        match self.summary {
+            Some(kept) => {
+                debug_assert_eq!(kept, self.fresh_summary(contact, kx));
+                kept
+            }
+            None => self.fresh_summary(contact, kx),
+        }
+    }
+
+    /// The trapezoid over the elements' current positions (see [`TreadState::for_each_weight`]).
+    pub fn fresh_summary(&self, contact: &Contact, kx: f64) -> TreadSummary {
+        let mut sums = TreadSummary::default();
+        self.for_each_weight(|j, x, w| {
+            sums.add(j, &self.elements[j], kx, contact.pressure.at(x), w)
+        });
         sums
     }
 
@@ -604,6 +698,7 @@ impl TreadState {
             element.step(slip, slot_time, contact.pressure.at(x_end), law);
         }
         self.phase = 0.0;
+        self.summary = None;
     }
 
     /// The tread under held conditions once every element entered under them: the steady march
@@ -629,6 +724,7 @@ impl TreadState {
             self.refresh_nodes(contact, kinematics, law);
             self.elements.copy_from_slice(&self.steady);
             self.phase = 0.0;
+            self.summary = None;
         } else {
             self.march_steady(
                 contact,
@@ -672,6 +768,7 @@ impl TreadState {
                 damping_stress_pa: 0.0,
             };
         }
+        self.summary = None;
     }
 }
 
