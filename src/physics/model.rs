@@ -740,8 +740,8 @@ impl ContactModel {
             self.wheel_speed_rad_per_s = match p.wheel.mode {
                 WheelMode::Prescribed => omega,
                 WheelMode::Integrated => {
-                    let summary = swept
-                        .unwrap_or_else(|| self.tread.summary(&contact, law.stiffness_n_per_m3));
+                    let summary =
+                        swept.unwrap_or_else(|| self.tread.summary(law.stiffness_n_per_m3));
                     let force = self.direction * summary.integrals.force_n(contact.load_n);
                     wheel::spin(
                         omega,
@@ -842,7 +842,7 @@ impl ContactModel {
         self.direction
             * self
                 .tread
-                .summary(&self.contact, self.params.tread_stiffness_n_per_m3)
+                .summary(self.params.tread_stiffness_n_per_m3)
                 .integrals
                 .force_n(self.contact.load_n)
     }
@@ -858,7 +858,7 @@ impl ContactModel {
         let v = self.inputs.speed_m_per_s;
         let a = c.half_length_m;
         let elements = self.tread.elements();
-        let summary = self.tread.summary(c, kx);
+        let summary = self.tread.summary(kx);
         let fx = self.direction * summary.integrals.force_n(c.load_n);
         // C starts the sliding zone that reaches the trailing edge: half-way past the last
         // stuck element, the leading edge if none sticks, the trailing edge if the last sticks.

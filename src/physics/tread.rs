@@ -652,24 +652,28 @@ impl TreadState {
         }
     }
 
-    /// The summary of the elements where they are, on `contact` (the one the nodes are for):
-    /// the last sweep's when nothing changed since, taken afresh otherwise.
-    pub fn summary(&self, contact: &Contact, kx: f64) -> TreadSummary {
+    /// The summary of the elements where they are, on the contact the nodes are for (no other
+    /// contact can be asked for: a summary of one contact with the nodes of another is no
+    /// state): the last sweep's when nothing changed since, taken afresh otherwise.
+    pub fn summary(&self, kx: f64) -> TreadSummary {
         match self.summary {
             Some(kept) => {
-                debug_assert_eq!(kept, self.fresh_summary(contact, kx));
+                debug_assert_eq!(kept, self.fresh_summary(kx));
                 kept
             }
-            None => self.fresh_summary(contact, kx),
+            None => self.fresh_summary(kx),
         }
     }
 
-    /// The trapezoid over the elements' current positions (see [`TreadState::for_each_weight`]).
-    pub fn fresh_summary(&self, contact: &Contact, kx: f64) -> TreadSummary {
+    /// The trapezoid over the elements' current positions (see [`TreadState::for_each_weight`]);
+    /// nothing before the nodes were first filled.
+    pub fn fresh_summary(&self, kx: f64) -> TreadSummary {
         let mut sums = TreadSummary::default();
-        self.for_each_weight(|j, x, w| {
-            sums.add(j, &self.elements[j], kx, contact.pressure.at(x), w)
-        });
+        if let Some((contact, _)) = &self.nodes_for {
+            self.for_each_weight(|j, x, w| {
+                sums.add(j, &self.elements[j], kx, contact.pressure.at(x), w)
+            });
+        }
         sums
     }
 
