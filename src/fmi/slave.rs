@@ -550,24 +550,26 @@ impl Slave {
         }
         let start = self.core.settings.inputs;
         let end = start.after(&self.core.input_rates, step_s);
-        // Inputs keep their declared ranges through a ramp too.
-        let mut at_end = self.core.settings;
-        at_end.inputs = end;
-        for info in REAL_VARIABLES
-            .iter()
-            .filter(|i| i.causality == Causality::Input)
-        {
-            let value = *at_end.real_mut(info.variable).expect("inputs have a slot");
-            if !value.is_finite() || !info.in_range(value) {
-                return Err(Failure::discard(format!(
-                    "with its derivative, {} would reach {value} {} by the step's end, outside {}; nothing was changed",
-                    info.name,
-                    info.unit,
-                    info.range_text()
-                )));
+        let ramped = end != start;
+        // Inputs keep their declared ranges through a ramp too (held ones were checked when set).
+        if ramped {
+            let mut at_end = self.core.settings;
+            at_end.inputs = end;
+            for info in REAL_VARIABLES
+                .iter()
+                .filter(|i| i.causality == Causality::Input)
+            {
+                let value = *at_end.real_mut(info.variable).expect("inputs have a slot");
+                if !value.is_finite() || !info.in_range(value) {
+                    return Err(Failure::discard(format!(
+                        "with its derivative, {} would reach {value} {} by the step's end, outside {}; nothing was changed",
+                        info.name,
+                        info.unit,
+                        info.range_text()
+                    )));
+                }
             }
         }
-        let ramped = end != start;
         let model = self
             .core
             .model
