@@ -716,7 +716,7 @@ fn a_long_held_step_skips_the_repeating_slots_and_lands_where_short_steps_do() {
 /// An integrated wheel's substep is set by its torsional mode on the tread, not capped at
 /// 0.1 ms: the spin through a brake applied at once, stepped at 1 ms, follows the one stepped
 /// at 20 µs (finer than any substep) within 0.1 % of the free-rolling spin, sample by sample
-/// (0.008 % here).
+/// (0.005 % here).
 #[test]
 fn integrated_wheel_transient_at_1_ms_follows_20_us_steps() {
     let (mut p, base) = table6();
