@@ -284,6 +284,75 @@ impl Inputs {
     }
 }
 
+/// The inputs over one advance of `dt`: held, or running linearly from `start` to `end`; the one
+/// place that tells the two apart.
+#[derive(Debug, Clone, Copy)]
+enum Schedule<'a> {
+    Held {
+        inputs: &'a Inputs,
+        contact: Contact,
+    },
+    Ramp {
+        start: &'a Inputs,
+        end: &'a Inputs,
+        dt: f64,
+    },
+}
+
+impl<'a> Schedule<'a> {
+    /// Fails where the contact at the start does not exist.
+    fn new(
+        p: &ModelParams,
+        dt: f64,
+        start: &'a Inputs,
+        end: &'a Inputs,
+    ) -> Result<Schedule<'a>, ContactError> {
+        Ok(if end == start {
+            Schedule::Held {
+                inputs: start,
+                contact: Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?,
+            }
+        } else {
+            Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?;
+            Schedule::Ramp { start, end, dt }
+        })
+    }
+
+    fn is_ramp(&self) -> bool {
+        matches!(self, Schedule::Ramp { .. })
+    }
+
+    /// The inputs `elapsed` into the advance.
+    fn inputs_at(&self, elapsed: f64) -> Inputs {
+        match *self {
+            Schedule::Held { inputs, .. } => *inputs,
+            Schedule::Ramp { start, end, dt } => start.lerp(end, elapsed / dt),
+        }
+    }
+
+    /// The inputs and their contact `elapsed` into the advance.
+    fn at(&self, p: &ModelParams, elapsed: f64) -> Result<(Inputs, Contact), ContactError> {
+        match *self {
+            Schedule::Held { inputs, contact } => Ok((*inputs, contact)),
+            Schedule::Ramp { .. } => {
+                let now = self.inputs_at(elapsed);
+                let contact = Contact::new(&p.tire, p.pressure, now.load_n, now.inflation_pa)?;
+                Ok((now, contact))
+            }
+        }
+    }
+
+    /// The contact of the end inputs.
+    fn contact_at_end(&self, p: &ModelParams) -> Result<Contact, ContactError> {
+        match *self {
+            Schedule::Held { contact, .. } => Ok(contact),
+            Schedule::Ramp { end, .. } => {
+                Contact::new(&p.tire, p.pressure, end.load_n, end.inflation_pa)
+            }
+        }
+    }
+}
+
 /// A contact beyond the model's validity limits, held at the limit (see [`Contact`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Excursion {
@@ -607,12 +676,8 @@ impl ContactModel {
         start.validate()?;
         end.validate()?;
         let p = self.params;
-        let contact_start = Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?;
-        let contact_end = if end != start {
-            Contact::new(&p.tire, p.pressure, end.load_n, end.inflation_pa)?
-        } else {
-            contact_start
-        };
+        let schedule = Schedule::new(&p, dt, start, end)?;
+        let contact_end = schedule.contact_at_end(&p)?;
         let mut report = StepReport::default();
         let mut was_saturated = self.contact.is_saturated();
         // A step too short to move anything (its 1/dt would overflow: found by the fuzzer, a
@@ -620,7 +685,7 @@ impl ContactModel {
         let mut elapsed = if dt < SHORTEST_STEP_S { dt } else { 0.0 };
         // Slots crossed with the same held conditions (prescribed wheel): in this advance, and
         // since the inputs last changed.
-        let periodic = end == start && p.wheel.mode == WheelMode::Prescribed;
+        let periodic = !schedule.is_ramp() && p.wheel.mode == WheelMode::Prescribed;
         let mut slots_crossed = 0.0;
         let mut held_slots = if periodic && start.moves_the_tread_as(&self.inputs) {
             self.held_slots
@@ -628,15 +693,7 @@ impl ContactModel {
             0.0
         };
         while elapsed < dt {
-            let (inputs, contact) = if end == start {
-                (*start, contact_start)
-            } else {
-                let now = start.lerp(end, elapsed / dt);
-                (
-                    now,
-                    Contact::new(&p.tire, p.pressure, now.load_n, now.inflation_pa)?,
-                )
-            };
+            let (inputs, contact) = schedule.at(&p, elapsed)?;
             let omega = match p.wheel.mode {
                 WheelMode::Prescribed => inputs.wheel_speed_rad_per_s,
                 WheelMode::Integrated => self.wheel_speed_rad_per_s,
@@ -644,7 +701,7 @@ impl ContactModel {
             self.orient(omega);
             report.note(&contact, &mut was_saturated);
             let remaining = dt - elapsed;
-            let max_substep = self.max_substep(&contact, end != start);
+            let max_substep = self.max_substep(&contact, schedule.is_ramp());
             let slots_per_s = if contact.is_loaded() {
                 xi_rate(&contact, self.direction * omega) / self.tread.spacing()
             } else {
@@ -722,11 +779,7 @@ impl ContactModel {
                     (h, (self.tread.phase() + h * slots_per_s).min(1.0))
                 };
                 substep = dt_sub;
-                let mid = if end == start {
-                    inputs
-                } else {
-                    start.lerp(end, (elapsed + 0.5 * dt_sub) / dt)
-                };
+                let mid = schedule.inputs_at(elapsed + 0.5 * dt_sub);
                 let sweep = Sweep {
                     dt: dt_sub,
                     phase_end,
@@ -914,31 +967,10 @@ impl ContactModel {
         get: impl Fn(&TreadElement) -> f64,
     ) -> f64 {
         let elements = self.tread.elements();
-        let n = elements.len();
-        let theta = self.tread.phase();
-        let (f0, v0, f1, v1) = if f < theta {
-            (0.0, lead, theta, get(&elements[0]))
-        } else if f >= (n - 1) as f64 + theta {
-            (
-                (n - 1) as f64 + theta,
-                get(&elements[n - 1]),
-                n as f64,
-                trail,
-            )
-        } else {
-            let j = ((f - theta).floor() as usize).min(n - 2);
-            (
-                j as f64 + theta,
-                get(&elements[j]),
-                (j + 1) as f64 + theta,
-                get(&elements[j + 1]),
-            )
-        };
-        if f1 > f0 {
-            v0 + (f - f0) / (f1 - f0) * (v1 - v0)
-        } else {
-            v0
-        }
+        let b = self.tread.bracket(f);
+        let below = b.lower.map_or(lead, |k| get(&elements[k]));
+        let above = b.upper.map_or(trail, |k| get(&elements[k]));
+        below + b.weight * (above - below)
     }
 
     /// The distributions at a physical x, interpolated between tread elements.

@@ -332,6 +332,15 @@ impl TreadSummary {
     }
 }
 
+/// The neighbours of a point along the tread (`None`: the edge) and the weight of the upper one:
+/// see [`TreadState::bracket`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bracket {
+    pub lower: Option<usize>,
+    pub upper: Option<usize>,
+    pub weight: f64,
+}
+
 /// Where one substep takes the elements.
 #[derive(Debug, Clone, Copy)]
 pub struct Sweep {
@@ -487,27 +496,16 @@ impl TreadState {
                 self.elements[j] = fresh;
                 continue;
             }
-            // Old element k sat at fractional index k + θ; the edges at 0 and N are undeformed
-            // (the leading edge) or carry no stress (the trailing edge, p = 0).
-            let g = ((1.0 - xi_old.at(x)) / spacing).clamp(0.0, n as f64);
-            let (lower, upper, weight) = if g < theta {
-                (
-                    fresh,
-                    self.scratch[0],
-                    if theta > 0.0 { g / theta } else { 1.0 },
-                )
-            } else if g >= (n - 1) as f64 + theta {
-                let last = self.scratch[n - 1];
-                (
-                    last,
-                    fresh,
-                    (g - (n - 1) as f64 - theta) / (1.0 - theta).max(f64::MIN_POSITIVE),
-                )
-            } else {
-                // g − θ ≥ 0 here: the cast truncates, which is the floor.
-                let k = ((g - theta) as usize).min(n - 2);
-                (self.scratch[k], self.scratch[k + 1], g - theta - k as f64)
-            };
+            // Its fractional index on the old contact; the edges are undeformed (the leading
+            // edge) or carry no stress (the trailing edge, p = 0).
+            let g = (1.0 - xi_old.at(x)) / spacing;
+            let Bracket {
+                lower,
+                upper,
+                weight,
+            } = self.bracket(g);
+            let old = |k: Option<usize>| k.map_or(fresh, |k| self.scratch[k]);
+            let (lower, upper) = (old(lower), old(upper));
             let nearer = if weight < 0.5 { lower } else { upper };
             self.elements[j] = TreadElement {
                 deformation_m: lower.deformation_m
@@ -518,9 +516,35 @@ impl TreadState {
         }
     }
 
-    /// x at the N + 1 ξ nodes of the contact last passed to [`TreadState::refresh_nodes`].
-    pub fn nodes(&self) -> &[f64] {
-        &self.nodes_m
+    /// Where a fractional element index f ∈ [0, N] falls between the elements (element j sits at
+    /// f = j + θ) and the edges (f = 0 leading, f = N trailing): the one rule for interpolating
+    /// along the tread.
+    pub fn bracket(&self, f: f64) -> Bracket {
+        let n = self.elements.len();
+        let theta = self.phase;
+        // Within the tread (f < θ then needs θ > 0).
+        let f = f.clamp(0.0, n as f64);
+        let (lower, upper, weight) = if f < theta {
+            (None, Some(0), f / theta)
+        } else if f >= (n - 1) as f64 + theta {
+            let f_lower = (n - 1) as f64 + theta;
+            let width = n as f64 - f_lower;
+            let weight = if width > 0.0 {
+                (f - f_lower) / width
+            } else {
+                0.0
+            };
+            (Some(n - 1), None, weight)
+        } else {
+            // f − θ ≥ 0 here: the cast truncates, which is the floor. Neighbours sit one apart.
+            let k = ((f - theta) as usize).min(n - 2);
+            (Some(k), Some(k + 1), f - theta - k as f64)
+        };
+        Bracket {
+            lower,
+            upper,
+            weight,
+        }
     }
 
     /// x at a fractional element index f ∈ [0, N] (f = j + θ for element j).
