@@ -798,3 +798,49 @@ fn the_transient_after_a_slip_step_does_not_depend_on_n() {
         }
     }
 }
+
+/// Short communication steps converge: an integrated wheel braked at once at 60 m/s gives the
+/// same Fx at 20 µs and 5 µs steps as at 2 µs, millisecond by millisecond (0.026 % and 0.005 % of
+/// μ·Fz here). The rest of a sum of substeps is rounding, and a substep made of it (1e-21 s just
+/// after a slot boundary) used to let sliding tips on their friction bound stick again at random:
+/// single samples then jumped by up to 1.6 % of μ·Fz.
+#[test]
+fn short_steps_converge_and_leave_no_substeps_of_rounding() {
+    let (mut p, base) = table6();
+    p.wheel.mode = WheelMode::Integrated;
+    let c = Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa).unwrap();
+    let v = 60.0;
+    let start = Inputs {
+        speed_m_per_s: v,
+        wheel_speed_rad_per_s: v / c.free_rolling_radius_m,
+        ..base
+    };
+    let braked = Inputs {
+        brake_torque_nm: 700.0,
+        ..start
+    };
+    let steps_s: [f64; 3] = [20e-6, 5e-6, 2e-6];
+    let mut models: Vec<ContactModel> = steps_s
+        .iter()
+        .map(|_| ContactModel::new(p, &start, Start::Steady).unwrap())
+        .collect();
+    let mu_fz = p.friction.max_coefficient() * base.load_n;
+    let mut worst = [0.0f64; 2];
+    for _ms in 0..200 {
+        for (m, h) in models.iter_mut().zip(steps_s) {
+            for _ in 0..(1e-3 / h).round() as usize {
+                m.advance(h, &braked).unwrap();
+            }
+        }
+        let reference = models[2].longitudinal_force_n();
+        for (w, m) in worst.iter_mut().zip(&models) {
+            *w = w.max((m.longitudinal_force_n() - reference).abs() / mu_fz);
+        }
+    }
+    println!(
+        "integrated wheel at 60 m/s against 2 µs steps: 20 µs {:.4} %, 5 µs {:.4} % of mu*Fz",
+        100.0 * worst[0],
+        100.0 * worst[1]
+    );
+    assert!(worst.iter().all(|w| *w < 5e-4), "{worst:?}");
+}

@@ -6,7 +6,7 @@ use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::math;
 use super::pressure::PressureShape;
-use super::tread::{Sweep, TreadElement, TreadLaw, TreadState, TreadSummary};
+use super::tread::{Sweep, TreadElement, TreadLaw, TreadState, TreadSummary, SHORTEST_MOVE_S};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
@@ -84,8 +84,6 @@ pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
 const SUBSTEPS_PER_RADIAN: f64 = 5.0;
-/// Steps shorter than this move nothing: the tread and the wheel stay [s].
-const SHORTEST_STEP_S: f64 = 1e-12;
 /// A contact crossed faster than this is taken as quasi-steady within the substep [s].
 const MIN_TRANSIT_S: f64 = 1e-6;
 
@@ -682,7 +680,7 @@ impl ContactModel {
         let mut was_saturated = self.contact.is_saturated();
         // A step too short to move anything (its 1/dt would overflow: found by the fuzzer, a
         // step of 1e-321 s gave NaN) only takes the end inputs.
-        let mut elapsed = if dt < SHORTEST_STEP_S { dt } else { 0.0 };
+        let mut elapsed = if dt < SHORTEST_MOVE_S { dt } else { 0.0 };
         // Slots crossed with the same held conditions (prescribed wheel): in this advance, and
         // since the inputs last changed.
         let periodic = !schedule.is_ramp() && p.wheel.mode == WheelMode::Prescribed;
@@ -701,6 +699,16 @@ impl ContactModel {
             self.orient(omega);
             report.note(&contact, &mut was_saturated);
             let remaining = dt - elapsed;
+            // A substep that would leave less than a move to the step's end takes that rest
+            // too: the rest of a sum of substeps is rounding (1e-21 s after a slot boundary at
+            // 5 µs steps, 60 m/s), and a substep of it made sliding tips stick again at random.
+            let to_the_end = |substep: f64| {
+                if remaining - substep < SHORTEST_MOVE_S {
+                    remaining
+                } else {
+                    substep
+                }
+            };
             let max_substep = self.max_substep(&contact, schedule.is_ramp());
             let slots_per_s = if contact.is_loaded() {
                 xi_rate(&contact, self.direction * omega) / self.tread.spacing()
@@ -715,13 +723,13 @@ impl ContactModel {
             let mut swept: Option<TreadSummary> = None;
             if !contact.is_loaded() {
                 self.tread.unload();
-                substep = remaining.min(max_substep);
+                substep = to_the_end(remaining.min(max_substep));
             } else if slots_per_s * MIN_TRANSIT_S > self.tread.len() as f64 {
                 // The tread crosses the contact (N slots) within MIN_TRANSIT_S: it is steady
                 // already. (This read N·rate·MIN_TRANSIT_S > 1 before, which took N = 100 as
                 // steady above 12 m/s and lost its transient: found by the speed issue's
                 // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
-                substep = remaining.min(max_substep);
+                substep = to_the_end(remaining.min(max_substep));
                 self.tread.march_steady(
                     &contact,
                     p.kinematics,
@@ -773,9 +781,9 @@ impl ContactModel {
                     f64::INFINITY
                 };
                 let (dt_sub, phase_end) = if to_boundary <= remaining.min(max_substep) {
-                    (to_boundary, 1.0)
+                    (to_the_end(to_boundary), 1.0)
                 } else {
-                    let h = remaining.min(max_substep);
+                    let h = to_the_end(remaining.min(max_substep));
                     (h, (self.tread.phase() + h * slots_per_s).min(1.0))
                 };
                 substep = dt_sub;

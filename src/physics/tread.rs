@@ -228,6 +228,11 @@ impl TreadElement {
 /// rate from it [s].
 const MIN_RATE_SUBSTEP_S: f64 = 1e-9;
 
+/// A move shorter than this moves no element, only the phase [s]: over it a tip travels by
+/// rounding noise (under 1e-10 m), and a sliding tip that sits on its friction bound would stick
+/// again or not as that noise fell.
+pub const SHORTEST_MOVE_S: f64 = 1e-12;
+
 /// N elements spread evenly in ξ over the contact, in travel order (0 next to the leading
 /// edge). Element j sits at ξ = 1 − (j + θ)·2/N; when θ reaches 1 the last one leaves at the
 /// trailing edge and an undeformed one enters at the leading edge.
@@ -601,10 +606,12 @@ impl TreadState {
             } else {
                 trailing_edge
             };
-            let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
             let pressure = contact.pressure.at(x_end);
             let before = self.elements[j];
-            self.elements[j].step(slip, sweep.dt, pressure, law);
+            if sweep.dt >= SHORTEST_MOVE_S {
+                let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
+                self.elements[j].step(slip, sweep.dt, pressure, law);
+            }
             // The field's rate is taken only where the tread sticks on both sides: across a
             // stick/slip boundary the difference is no rate, and it would reverse the stress.
             let damping = if sweep.damping_s <= 0.0
