@@ -635,7 +635,7 @@ impl ContactModel {
     }
 
     /// Changes the friction law between steps (its parameters are tunable); the road scale
-    /// stays the one of the inputs.
+    /// stays the one of the inputs. The tread's stresses take the new bound at once.
     pub fn set_friction(&mut self, friction: FrictionParams) -> Result<(), ContactError> {
         let candidate = ModelParams {
             friction,
@@ -645,6 +645,7 @@ impl ContactModel {
         candidate.validate()?;
         self.params = candidate;
         self.held_slots = 0.0;
+        self.tread.bound_to(&self.params.tread_law());
         Ok(())
     }
 
@@ -825,6 +826,11 @@ impl ContactModel {
         self.contact = contact_end;
         self.tread
             .refresh_nodes(&contact_end, p.kinematics, &self.params.tread_law());
+        if schedule.is_ramp() {
+            // The last substep took the friction where it started; a ramp of the road ends on
+            // the end's.
+            self.tread.bound_to(&self.params.tread_law());
+        }
         self.inputs = *end;
         self.held_slots = if periodic { held_slots } else { 0.0 };
         if p.wheel.mode == WheelMode::Prescribed {

@@ -480,6 +480,18 @@ impl TreadState {
                 self.remap(&old, kinematics);
             }
         }
+        self.bound_to(law);
+    }
+
+    /// Bounds every stress by `law` and the pressure where the element is, on the contact the
+    /// nodes are for: after the contact changed, and after the friction changed without a move
+    /// (the end of a ramp of the road, a new friction law), so that the tread is what a state
+    /// restored from the same inputs holds.
+    pub fn bound_to(&mut self, law: &TreadLaw) {
+        let Some((contact, _)) = self.nodes_for else {
+            return;
+        };
+        self.summary = None;
         for j in 0..self.elements.len() {
             let x = Self::position(&self.nodes_m, j, self.phase);
             self.elements[j].bound(contact.pressure.at(x), law);
