@@ -589,6 +589,12 @@ impl TreadState {
         sweep: Sweep,
     ) -> TreadSummary {
         self.refresh_nodes(contact, kinematics, law);
+        if sweep.dt < SHORTEST_MOVE_S {
+            self.take_phase(sweep.phase_end);
+            let summary = self.fresh_summary(law.stiffness_n_per_m3);
+            self.summary = Some(summary);
+            return summary;
+        }
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
         let per_dt = 1.0 / sweep.dt;
@@ -619,11 +625,9 @@ impl TreadState {
                 trailing_edge
             };
             let pressure = contact.pressure.at(x_end);
+            let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
             let before = self.elements[j];
-            if sweep.dt >= SHORTEST_MOVE_S {
-                let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
-                self.elements[j].step(slip, sweep.dt, pressure, law);
-            }
+            self.elements[j].step(slip, sweep.dt, pressure, law);
             // The field's rate is taken only where the tread sticks on both sides: across a
             // stick/slip boundary the difference is no rate, and it would reverse the stress.
             let damping = if sweep.damping_s <= 0.0
@@ -662,15 +666,22 @@ impl TreadState {
             }
             x_end_before = x_end;
         }
-        if shifts {
-            self.elements.copy_within(0..n - 1, 1);
+        self.take_phase(sweep.phase_end);
+        self.summary = Some(summary);
+        summary
+    }
+
+    /// The phase a sweep ends at: at 1 the elements move up one place, the trailing one leaves
+    /// and an undeformed one enters at the leading edge (the slot rule).
+    fn take_phase(&mut self, phase_end: f64) {
+        if phase_end >= 1.0 {
+            let last = self.elements.len() - 1;
+            self.elements.copy_within(0..last, 1);
             self.elements[0] = TreadElement::default();
             self.phase = 0.0;
         } else {
-            self.phase = sweep.phase_end;
+            self.phase = phase_end;
         }
-        self.summary = Some(summary);
-        summary
     }
 
     /// Trapezoid weights over where the elements are, with the edges as end points (x = ±a,
