@@ -679,9 +679,7 @@ impl ContactModel {
         let contact_end = schedule.contact_at_end(&p)?;
         let mut report = StepReport::default();
         let mut was_saturated = self.contact.is_saturated();
-        // A step too short to move anything (its 1/dt would overflow: found by the fuzzer, a
-        // step of 1e-321 s gave NaN) only takes the end inputs.
-        let mut elapsed = if dt < SHORTEST_MOVE_S { dt } else { 0.0 };
+        let mut elapsed = 0.0;
         // Slots crossed with the same held conditions (prescribed wheel): in this advance, and
         // since the inputs last changed.
         let periodic = !schedule.is_ramp() && p.wheel.mode == WheelMode::Prescribed;
@@ -691,7 +689,11 @@ impl ContactModel {
         } else {
             0.0
         };
-        while elapsed < dt {
+        // The advance ends when less than a move is left. A step too short to move anything (its
+        // 1/dt would overflow: found by the fuzzer, a step of 1e-321 s gave NaN) only takes the
+        // end inputs; and the rest of a sum of substeps is rounding (1e-21 s after a slot boundary
+        // at 5 µs steps, 60 m/s), which as a substep made sliding tips stick again at random.
+        while dt - elapsed >= SHORTEST_MOVE_S {
             let (inputs, contact) = schedule.at(&p, elapsed)?;
             let omega = match p.wheel.mode {
                 WheelMode::Prescribed => inputs.wheel_speed_rad_per_s,
@@ -700,16 +702,6 @@ impl ContactModel {
             self.orient(omega);
             report.note(&contact, &mut was_saturated);
             let remaining = dt - elapsed;
-            // A substep that would leave less than a move to the step's end takes that rest
-            // too: the rest of a sum of substeps is rounding (1e-21 s after a slot boundary at
-            // 5 µs steps, 60 m/s), and a substep of it made sliding tips stick again at random.
-            let to_the_end = |substep: f64| {
-                if remaining - substep < SHORTEST_MOVE_S {
-                    remaining
-                } else {
-                    substep
-                }
-            };
             let max_substep = self.max_substep(&contact, schedule.is_ramp());
             let slots_per_s = if contact.is_loaded() {
                 xi_rate(&contact, self.direction * omega) / self.tread.spacing()
@@ -724,13 +716,13 @@ impl ContactModel {
             let mut swept: Option<TreadSummary> = None;
             if !contact.is_loaded() {
                 self.tread.unload();
-                substep = to_the_end(remaining.min(max_substep));
+                substep = remaining.min(max_substep);
             } else if slots_per_s * MIN_TRANSIT_S > self.tread.len() as f64 {
                 // The tread crosses the contact (N slots) within MIN_TRANSIT_S: it is steady
                 // already. (This read N·rate·MIN_TRANSIT_S > 1 before, which took N = 100 as
                 // steady above 12 m/s and lost its transient: found by the speed issue's
                 // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
-                substep = to_the_end(remaining.min(max_substep));
+                substep = remaining.min(max_substep);
                 self.tread.march_steady(
                     &contact,
                     p.kinematics,
@@ -782,9 +774,9 @@ impl ContactModel {
                     f64::INFINITY
                 };
                 let (dt_sub, phase_end) = if to_boundary <= remaining.min(max_substep) {
-                    (to_the_end(to_boundary), 1.0)
+                    (to_boundary, 1.0)
                 } else {
-                    let h = to_the_end(remaining.min(max_substep));
+                    let h = remaining.min(max_substep);
                     (h, (self.tread.phase() + h * slots_per_s).min(1.0))
                 };
                 substep = dt_sub;

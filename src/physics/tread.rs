@@ -721,7 +721,7 @@ impl TreadState {
 
     /// The trapezoid over the elements' current positions (see [`TreadState::for_each_weight`]);
     /// nothing before the nodes were first filled.
-    pub fn fresh_summary(&self, kx: f64) -> TreadSummary {
+    fn fresh_summary(&self, kx: f64) -> TreadSummary {
         let mut sums = TreadSummary::default();
         if let Some((contact, _)) = &self.nodes_for {
             self.for_each_weight(|j, x, w| {
