@@ -17,6 +17,8 @@ pub struct PressureProfile {
     pub parabola_peak_pa: f64,
     /// Plateau level; infinite for the plain parabola [Pa].
     pub limit_pa: f64,
+    /// peak/a², so that p(x) costs no division (it is the sweep's inner loop) [Pa/m²].
+    curvature_pa_per_m2: f64,
 }
 
 impl PressureProfile {
@@ -31,35 +33,32 @@ impl PressureProfile {
         match shape {
             PressureShape::Limited { limit_pa } if peak > limit_pa => {
                 let s = (1.0 - limit_pa / peak).sqrt();
-                PressureProfile {
-                    half_length_m: half / (1.0 - s * s * s),
-                    parabola_peak_pa: peak,
-                    limit_pa,
-                }
+                Self::parabola(half / (1.0 - s * s * s), peak, limit_pa)
             }
-            _ => PressureProfile {
-                half_length_m: half,
-                parabola_peak_pa: peak,
-                limit_pa: f64::INFINITY,
+            _ => Self::parabola(half, peak, f64::INFINITY),
+        }
+    }
+
+    fn parabola(half_length_m: f64, parabola_peak_pa: f64, limit_pa: f64) -> Self {
+        PressureProfile {
+            half_length_m,
+            parabola_peak_pa,
+            limit_pa,
+            curvature_pa_per_m2: if half_length_m > 0.0 {
+                parabola_peak_pa / (half_length_m * half_length_m)
+            } else {
+                0.0
             },
         }
     }
 
     pub fn none() -> Self {
-        PressureProfile {
-            half_length_m: 0.0,
-            parabola_peak_pa: 0.0,
-            limit_pa: f64::INFINITY,
-        }
+        Self::parabola(0.0, 0.0, f64::INFINITY)
     }
 
     #[inline]
     pub fn at(&self, x_m: f64) -> f64 {
-        if self.half_length_m <= 0.0 {
-            return 0.0;
-        }
-        let r = x_m / self.half_length_m;
-        (self.parabola_peak_pa * (1.0 - r * r)).clamp(0.0, self.limit_pa)
+        (self.parabola_peak_pa - self.curvature_pa_per_m2 * (x_m * x_m)).clamp(0.0, self.limit_pa)
     }
 
     /// The highest pressure in the contact.

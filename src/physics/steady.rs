@@ -8,7 +8,7 @@ use super::error::ContactError;
 use super::geometry::Contact;
 use super::kinematics::{xi_rate, BaseSpeed};
 use super::model::{Inputs, ModelParams};
-use super::tread::{Slip, TreadElement, TreadLaw};
+use super::tread::{Interval, Slip, TreadElement, TreadLaw};
 
 /// Totals over the contact, ISO 8855 signs.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -265,16 +265,27 @@ impl March<'_> {
                 };
                 let dt_c = (xi_c - xi) / xi_rate(&self.contact, self.omega);
                 if dt_c > 0.0 {
-                    let slip = Slip::along(self.speed, &self.base_speed, x_c, out.x_m[k], dt_c);
-                    element.step(slip, dt_c, out.pressure_pa[k], &law);
+                    let slip = Slip::along(
+                        self.speed,
+                        self.speed * dt_c,
+                        &self.base_speed,
+                        x_c,
+                        out.x_m[k],
+                    );
+                    element.step(slip, Interval::new(dt_c), out.pressure_pa[k], &law);
                 }
                 out.breakaway_x_m[k] = x_c;
                 out.breakaway_stress_pa[k] = stress_c;
                 last_breakaway = Some(Breakaway { x_m: x_c });
             } else {
-                let slip =
-                    Slip::along(self.speed, &self.base_speed, out.x_m[k - 1], out.x_m[k], dt);
-                element.step(slip, dt, out.pressure_pa[k], &law);
+                let slip = Slip::along(
+                    self.speed,
+                    self.speed * dt,
+                    &self.base_speed,
+                    out.x_m[k - 1],
+                    out.x_m[k],
+                );
+                element.step(slip, Interval::new(dt), out.pressure_pa[k], &law);
             }
             stuck = (!element.is_sliding()).then_some(Stuck {
                 xi,

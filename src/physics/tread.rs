@@ -30,6 +30,8 @@ pub struct TreadLaw<'a> {
     pub friction: &'a FrictionParams,
     /// μ(0)/Kx: the largest stuck deformation per Pa of pressure [m/Pa].
     stick_limit_m_per_pa: f64,
+    /// 1/Kx, so that the element loop multiplies [m³/N].
+    compliance_m3_per_n: f64,
 }
 
 impl<'a> TreadLaw<'a> {
@@ -38,6 +40,7 @@ impl<'a> TreadLaw<'a> {
             stiffness_n_per_m3,
             friction,
             stick_limit_m_per_pa: friction.static_limit() / stiffness_n_per_m3,
+            compliance_m3_per_n: 1.0 / stiffness_n_per_m3,
         }
     }
 
@@ -52,17 +55,14 @@ impl<'a> TreadLaw<'a> {
         start: f64,
         drag_start: f64,
         drag_end: f64,
-        dt: f64,
+        interval: Interval,
         pressure_pa: f64,
     ) -> f64 {
-        let drag_rate = if dt > 0.0 {
-            (drag_end - drag_start) / dt
-        } else {
-            0.0
-        };
+        let Interval { dt, per_dt } = interval;
+        let drag_rate = (drag_end - drag_start) * per_dt;
         let relax = |at: f64| {
             let relaxation_s =
-                self.friction.decay_slope_s_per_m(at) * pressure_pa / self.stiffness_n_per_m3;
+                self.friction.decay_slope_s_per_m(at) * pressure_pa * self.compliance_m3_per_n;
             if relaxation_s > 0.0 {
                 // Vs lags the drag by relaxation·rate once the start has decayed.
                 let lag = relaxation_s * drag_rate;
@@ -78,7 +78,24 @@ impl<'a> TreadLaw<'a> {
     }
 }
 
-/// The slip speed Vslip = V − V1 an element meets over a substep: its mean, which moves a stuck
+/// A substep's length and its reciprocal (0 for an empty one), taken once per sweep: the element
+/// loop multiplies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Interval {
+    pub dt: f64,
+    pub per_dt: f64,
+}
+
+impl Interval {
+    pub fn new(dt: f64) -> Interval {
+        Interval {
+            dt,
+            per_dt: if dt > 0.0 { 1.0 / dt } else { 0.0 },
+        }
+    }
+}
+
+/// The slip Vslip = V − V1 an element meets over a substep: its integral, which moves a stuck
 /// tip exactly (V·dt minus its base's travel), and its values where the substep starts and ends,
 /// between which the drag of Eq. 19 runs linearly. A drag taken constant per substep would jump
 /// at every substep's end, and the sliding speed and μ with it: where a sliding tip is near
@@ -86,33 +103,34 @@ impl<'a> TreadLaw<'a> {
 /// slots moved Fx by up to 0.9 % of μ·Fz.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Slip {
-    pub mean_m_per_s: f64,
+    pub travel_m: f64,
     pub start_m_per_s: f64,
     pub end_m_per_s: f64,
 }
 
 impl Slip {
-    /// Along a move from `x_start_m` to `x_end_m` in `dt` (> 0), travel frame: V minus the
-    /// base's mean speed over the move, and V − V1(x) at its ends.
+    /// Along a move from `x_start_m` to `x_end_m` in which the wheel centre travels
+    /// `centre_travel_m` (V·dt), travel frame: that travel minus the base's, and V − V1(x) at
+    /// the move's ends.
     #[inline(always)]
     pub fn along(
         speed_m_per_s: f64,
+        centre_travel_m: f64,
         base_speed: &BaseSpeed,
         x_start_m: f64,
         x_end_m: f64,
-        dt: f64,
     ) -> Slip {
         Slip {
-            mean_m_per_s: speed_m_per_s - (x_start_m - x_end_m) / dt,
+            travel_m: centre_travel_m - (x_start_m - x_end_m),
             start_m_per_s: speed_m_per_s - base_speed.at(x_start_m),
             end_m_per_s: speed_m_per_s - base_speed.at(x_end_m),
         }
     }
 
-    /// The same slip speed all along.
-    pub fn held(slip_m_per_s: f64) -> Slip {
+    /// The same slip speed all along a substep of `dt`.
+    pub fn held(slip_m_per_s: f64, dt: f64) -> Slip {
         Slip {
-            mean_m_per_s: slip_m_per_s,
+            travel_m: slip_m_per_s * dt,
             start_m_per_s: slip_m_per_s,
             end_m_per_s: slip_m_per_s,
         }
@@ -146,9 +164,9 @@ impl TreadElement {
     /// stopped inlining it once the steady march called it from a simpler loop (16 % more
     /// instructions per step).
     #[inline(always)]
-    pub fn step(&mut self, slip: Slip, dt: f64, pressure_pa: f64, law: &TreadLaw) {
+    pub fn step(&mut self, slip: Slip, interval: Interval, pressure_pa: f64, law: &TreadLaw) {
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
-        let travel = slip.mean_m_per_s * dt;
+        let travel = slip.travel_m;
         let trial = self.deformation_m + travel;
         let direction = if trial > 0.0 { 1.0 } else { -1.0 };
         let drag = |slip_speed: f64| (direction * slip_speed).max(0.0);
@@ -157,10 +175,10 @@ impl TreadElement {
                 self.sliding_speed_m_per_s,
                 drag(slip.start_m_per_s),
                 drag(slip.end_m_per_s),
-                dt,
+                interval,
                 pressure_pa,
             );
-            let held = law.friction.coefficient(u) * pressure_pa / law.stiffness_n_per_m3;
+            let held = law.friction.coefficient(u) * pressure_pa * law.compliance_m3_per_n;
             if trial.abs() > held {
                 self.sliding_speed_m_per_s = u;
                 self.deformation_m = direction * held;
@@ -182,13 +200,13 @@ impl TreadElement {
                     0.0,
                     drag(slip_at_c),
                     drag(slip.end_m_per_s),
-                    sliding_share * dt,
+                    Interval::new(sliding_share * interval.dt),
                     pressure_pa,
                 );
                 self.slide_direction = direction;
                 self.sliding_speed_m_per_s = u;
                 // A friction that rises with speed holds more than the trial: keep the trial.
-                let held = law.friction.coefficient(u) * pressure_pa / law.stiffness_n_per_m3;
+                let held = law.friction.coefficient(u) * pressure_pa * law.compliance_m3_per_n;
                 self.deformation_m = direction * held.min(trial.abs());
                 return;
             }
@@ -245,8 +263,11 @@ pub struct TreadState {
     nodes_m: Vec<f64>,
     /// The contact and kinematics `nodes_m` were filled for.
     nodes_for: Option<(Contact, Kinematics)>,
-    /// Work space of [`TreadState::refresh_nodes`]'s remap, so that it allocates nothing.
+    /// Work space of [`TreadState::refresh_nodes`]'s remap and of the sweep's damping (the
+    /// elements before the move), so that neither allocates.
     scratch: Vec<TreadElement>,
+    /// Work space of the sweep: where each element goes (see [`Move`]).
+    moves: Vec<Move>,
     /// The last steady march at phase 0, and the conditions it was marched for: a cache of
     /// [`TreadState::steady_moved_to`], a function of its key.
     steady: Vec<TreadElement>,
@@ -360,6 +381,17 @@ pub struct Sweep {
     pub damping_s: f64,
 }
 
+/// Where one element goes in a sweep, taken for all of them before any steps: the element loop
+/// then keeps few values live across the friction law's calls, and this one vectorises.
+#[derive(Debug, Clone, Copy, Default)]
+struct Move {
+    x_end_m: f64,
+    pressure_pa: f64,
+    travel_m: f64,
+    slip_start_m_per_s: f64,
+    slip_end_m_per_s: f64,
+}
+
 impl Clone for TreadState {
     fn clone(&self) -> Self {
         TreadState {
@@ -368,6 +400,7 @@ impl Clone for TreadState {
             nodes_m: self.nodes_m.clone(),
             nodes_for: self.nodes_for,
             scratch: self.scratch.clone(),
+            moves: vec![Move::default(); self.moves.len()],
             steady: self.steady.clone(),
             steady_for: self.steady_for,
             summary: self.summary,
@@ -381,6 +414,8 @@ impl Clone for TreadState {
         self.nodes_m.clone_from(&source.nodes_m);
         self.nodes_for = source.nodes_for;
         self.scratch.clone_from(&source.scratch);
+        // Work space: only its size matters.
+        self.moves.resize(source.moves.len(), Move::default());
         self.steady.clone_from(&source.steady);
         self.steady_for = source.steady_for;
         self.summary = source.summary;
@@ -397,6 +432,7 @@ impl TreadState {
             nodes_m: vec![0.0; n + 1],
             nodes_for: None,
             scratch: vec![TreadElement::default(); n],
+            moves: vec![Move::default(); n],
             steady: vec![TreadElement::default(); n],
             steady_for: None,
             summary: None,
@@ -410,6 +446,7 @@ impl TreadState {
             nodes_m: vec![0.0; element_count + 1],
             nodes_for: None,
             scratch: vec![TreadElement::default(); element_count],
+            moves: vec![Move::default(); element_count],
             steady: vec![TreadElement::default(); element_count],
             steady_for: None,
             summary: None,
@@ -597,11 +634,42 @@ impl TreadState {
         }
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
-        let per_dt = 1.0 / sweep.dt;
+        let interval = Interval::new(sweep.dt);
         let kx = law.stiffness_n_per_m3;
         let static_limit = law.friction.static_limit();
         let base_speed = kinematics.base_speed_law(contact, sweep.omega_rad_per_s);
+        let centre_travel = sweep.speed_m_per_s * sweep.dt;
         let n = self.elements.len();
+        for (j, m) in self.moves.iter_mut().enumerate() {
+            let x_start = Self::position(&self.nodes_m, j, phase_start);
+            let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
+            let slip = Slip::along(
+                sweep.speed_m_per_s,
+                centre_travel,
+                &base_speed,
+                x_start,
+                x_end,
+            );
+            *m = Move {
+                x_end_m: x_end,
+                pressure_pa: contact.pressure.at(x_end),
+                travel_m: slip.travel_m,
+                slip_start_m_per_s: slip.start_m_per_s,
+                slip_end_m_per_s: slip.end_m_per_s,
+            };
+        }
+        let damped = sweep.damping_s > 0.0;
+        if damped {
+            self.scratch.copy_from_slice(&self.elements);
+        }
+        for (element, m) in self.elements.iter_mut().zip(&self.moves) {
+            let slip = Slip {
+                travel_m: m.travel_m,
+                start_m_per_s: m.slip_start_m_per_s,
+                end_m_per_s: m.slip_end_m_per_s,
+            };
+            element.step(slip, interval, m.pressure_pa, law);
+        }
         // Ending on a node, the elements move up one place and a fresh one enters at the
         // leading edge: the summary counts them where they will be (the trapezoid of
         // for_each_weight, its points in the same order).
@@ -610,59 +678,46 @@ impl TreadState {
         let trailing_edge = self.nodes_m[n];
         let mut summary = TreadSummary::default();
         let mut x_end_before = leading_edge;
-        let mut x_end_next = Self::position(&self.nodes_m, 0, sweep.phase_end);
         if shifts {
-            let weight = 0.5 * (leading_edge - x_end_next);
+            let weight = 0.5 * (leading_edge - self.moves[0].x_end_m);
             let pressure = contact.pressure.at(leading_edge);
             summary.add(0, &TreadElement::default(), kx, pressure, weight);
         }
         for j in 0..n {
-            let x_start = Self::position(&self.nodes_m, j, phase_start);
-            let x_end = x_end_next;
-            x_end_next = if j + 1 < n {
-                Self::position(&self.nodes_m, j + 1, sweep.phase_end)
-            } else {
-                trailing_edge
-            };
-            let pressure = contact.pressure.at(x_end);
-            let slip = Slip::along(sweep.speed_m_per_s, &base_speed, x_start, x_end, sweep.dt);
-            let before = self.elements[j];
-            self.elements[j].step(slip, sweep.dt, pressure, law);
+            let Move {
+                x_end_m: x_end,
+                pressure_pa: pressure,
+                ..
+            } = self.moves[j];
+            let x_end_next = self.moves.get(j + 1).map_or(trailing_edge, |m| m.x_end_m);
+            let element = &mut self.elements[j];
             // The field's rate is taken only where the tread sticks on both sides: across a
             // stick/slip boundary the difference is no rate, and it would reverse the stress.
-            let damping = if sweep.damping_s <= 0.0
-                || self.elements[j].is_sliding()
-                || before.is_sliding()
-                || self.elements.get(j + 1).is_some_and(|e| e.is_sliding())
+            element.damping_stress_pa = if !damped
+                || element.is_sliding()
+                || self.scratch[j].is_sliding()
+                || self.scratch.get(j + 1).is_some_and(|e| e.is_sliding())
             {
                 0.0
             } else if sweep.dt < MIN_RATE_SUBSTEP_S {
                 // Positions differ by rounding only: no rate to take, the stress stays.
-                before.damping_stress_pa
+                self.scratch[j].damping_stress_pa
             } else {
                 // The deformation field where element j ends, before this substep: between
-                // the old j and the old j + 1 (not stepped yet; the material moves toward
-                // the trailing edge).
-                let old = before.deformation_m;
-                let behind = self.elements.get(j + 1).map_or(old, |e| e.deformation_m);
+                // the old j and the old j + 1 (the material moves toward the trailing edge).
+                let old = self.scratch[j].deformation_m;
+                let behind = self.scratch.get(j + 1).map_or(old, |e| e.deformation_m);
                 let field_before = old + moved * (behind - old);
-                let rate = (self.elements[j].deformation_m - field_before) * per_dt;
-                let elastic = kx * self.elements[j].deformation_m;
+                let rate = (element.deformation_m - field_before) * interval.per_dt;
+                let elastic = kx * element.deformation_m;
                 let limit = static_limit * pressure;
                 // Within the friction limit: the damper cannot make the tip slide.
                 (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
             };
-            self.elements[j].damping_stress_pa = damping;
             // The last element leaves at a shift.
             if !(shifts && j + 1 == n) {
                 let weight = 0.5 * (x_end_before - x_end_next);
-                summary.add(
-                    j + usize::from(shifts),
-                    &self.elements[j],
-                    kx,
-                    pressure,
-                    weight,
-                );
+                summary.add(j + usize::from(shifts), element, kx, pressure, weight);
             }
             x_end_before = x_end;
         }
@@ -745,15 +800,16 @@ impl TreadState {
         slots_per_s: f64,
     ) {
         self.refresh_nodes(contact, kinematics, law);
-        let slot_time = 1.0 / slots_per_s;
+        let slot = Interval::new(1.0 / slots_per_s);
+        let centre_travel = speed_m_per_s * slot.dt;
         let base_speed = kinematics.base_speed_law(contact, omega_rad_per_s);
         let mut element = TreadElement::default();
         for j in 0..self.elements.len() {
             self.elements[j] = element;
             let x_start = Self::position(&self.nodes_m, j, 0.0);
             let x_end = Self::position(&self.nodes_m, j, 1.0);
-            let slip = Slip::along(speed_m_per_s, &base_speed, x_start, x_end, slot_time);
-            element.step(slip, slot_time, contact.pressure.at(x_end), law);
+            let slip = Slip::along(speed_m_per_s, centre_travel, &base_speed, x_start, x_end);
+            element.step(slip, slot, contact.pressure.at(x_end), law);
         }
         self.phase = 0.0;
         self.summary = None;
@@ -840,17 +896,17 @@ mod tests {
         let law = TreadLaw::new(3e7, &friction);
         let mut e = TreadElement::default();
         // 1 mm of slip under 1 bar sticks: limit is 1e5/3e7 = 3.3 mm.
-        e.step(Slip::held(1.0), 1e-3, 1e5, &law);
+        e.step(Slip::held(1.0, 1e-3), Interval::new(1e-3), 1e5, &law);
         assert!(!e.is_sliding());
         assert!((e.deformation_m - 1e-3).abs() < 1e-15);
         // 5 mm more passes the limit: it slides with τ = μ(Vs)·p.
-        e.step(Slip::held(1.0), 5e-3, 1e5, &law);
+        e.step(Slip::held(1.0, 5e-3), Interval::new(5e-3), 1e5, &law);
         assert!(e.is_sliding());
         let mu = friction.coefficient(e.sliding_speed_m_per_s);
         assert!((e.deformation_m * 3e7 - mu * 1e5).abs() < 1e-6);
         // Slip reversed: it sticks and keeps its deformation.
         let kept = e.deformation_m;
-        e.step(Slip::held(-0.5), 1e-4, 1e5, &law);
+        e.step(Slip::held(-0.5, 1e-4), Interval::new(1e-4), 1e5, &law);
         assert!(!e.is_sliding());
         assert!((e.deformation_m - (kept - 0.5e-4)).abs() < 1e-15);
     }
@@ -869,7 +925,7 @@ mod tests {
         };
         let dt = 1e-6;
         for _ in 0..40 {
-            e.step(Slip::held(6.0), dt, p, &law);
+            e.step(Slip::held(6.0, dt), Interval::new(dt), p, &law);
         }
         let t = 40.0 * dt;
         let expected = 6.0 * (1.0 - (-3e7 * t / (0.005 * p)).exp());
