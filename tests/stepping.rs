@@ -62,7 +62,7 @@ fn worst_over_the_grid(h: f64, then: impl Fn(usize) -> f64) -> (f64, String, usi
     for kinematics in KINEMATICS {
         for law in LAWS {
             for scale in ROAD_SCALES {
-                let fast = stepped(kinematics, law, scale, Stepping::Periodic);
+                let fast = stepped(kinematics, law, scale, Stepping::MultiSlot);
                 let reference = stepped(kinematics, law, scale, Stepping::SlotLimited);
                 for load in LOADS_N {
                     for pa in PRESSURES_PA {
@@ -117,4 +117,145 @@ fn after_slip_steps_over_the_envelope_the_periodic_shortcut_takes_over_where_the
         );
         assert!(worst <= 0.002, "h = {h}: {worst} at {worst_at}");
     }
+}
+
+/// The integrated wheel at one grid point: from the steady state at `first`, held by the torque
+/// that balances it, the brake (or drive) torque steps by 5 % of μ·Fz·h, and the wheel runs three
+/// transits (at least 20 ms) of communication steps `h`, each taken in `substeps` advances. Fx
+/// at every communication point.
+fn after_a_torque_step(p: &ModelParams, first: &Inputs, h: f64, substeps: usize) -> Vec<f64> {
+    let mut m = ContactModel::new(*p, first, Start::Steady).unwrap();
+    let h_r = m.contact().loaded_radius_m;
+    let balance = -m.longitudinal_force_n() * h_r;
+    let step_nm = 0.05 * p.friction.road_scale * first.load_n * h_r;
+    let inputs = if balance >= 0.0 {
+        Inputs {
+            brake_torque_nm: balance + step_nm,
+            ..*first
+        }
+    } else {
+        Inputs {
+            drive_torque_nm: -balance + step_nm,
+            ..*first
+        }
+    };
+    let transit = m.contact().half_length_m * 2.0 / first.speed_m_per_s;
+    let steps = ((3.0 * transit).max(0.02) / h).ceil() as usize;
+    (0..steps)
+        .map(|_| {
+            for _ in 0..substeps {
+                m.advance(h / substeps as f64, &inputs).unwrap();
+            }
+            let fx = m.longitudinal_force_n();
+            assert!(fx.is_finite());
+            fx
+        })
+        .collect()
+}
+
+/// The largest difference of two force histories in units of μmax·Fz.
+fn largest(a: &[f64], b: &[f64], mu_fz: f64) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / mu_fz)
+        .fold(0.0, f64::max)
+}
+
+/// Over the grid's roads, loads, pressures and the slips within ±30 % (beyond, the wheel locks
+/// or spins up and leaves the torque step's regime), at speeds `speeds`, an integrated wheel
+/// after a torque step: `each(fast, the grid point, μ·Fz)` for every point; returns the worst
+/// of what it gives and where.
+fn over_the_grid_after_torque_steps(
+    speeds: &[f64],
+    mut each: impl FnMut(&ModelParams, &Inputs, f64) -> f64,
+) -> (f64, String, usize) {
+    let (mut worst, mut worst_at, mut points) = (0.0f64, String::new(), 0);
+    for kinematics in KINEMATICS {
+        for law in LAWS {
+            for scale in ROAD_SCALES {
+                let mut fast = stepped(kinematics, law, scale, Stepping::MultiSlot);
+                fast.wheel.mode = WheelMode::Integrated;
+                for load in LOADS_N {
+                    for pa in PRESSURES_PA {
+                        for v in speeds {
+                            for s in SLIPS.into_iter().filter(|s| s.abs() < 0.5) {
+                                let first = at_slip(&fast, load, pa, *v, s);
+                                let d = each(&fast, &first, fast.friction.max_coefficient() * load);
+                                points += 1;
+                                if d > worst {
+                                    worst = d;
+                                    worst_at = format!(
+                                        "{kinematics:?} {law:?} scale {scale} Fz {load} pa {pa} V {v} slip {s}"
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    (worst, worst_at, points)
+}
+
+#[test]
+fn an_integrated_wheels_travels_follow_the_slot_by_slot_tread_over_the_envelope() {
+    // The same wheel scheme both sides, the tread moved slot by slot in the reference: the
+    // travel's own error (moves of many slots in one update).
+    for h in [1e-3, 1e-2] {
+        let mut differing = 0;
+        let (worst, worst_at, points) =
+            over_the_grid_after_torque_steps(&SPEEDS_M_PER_S, |fast, first, mu_fz| {
+                let reference = ModelParams {
+                    stepping: Stepping::SlotLimitedTread,
+                    ..*fast
+                };
+                let d = largest(
+                    &after_a_torque_step(fast, first, h, 1),
+                    &after_a_torque_step(&reference, first, h, 1),
+                    mu_fz,
+                );
+                differing += usize::from(d > 0.0);
+                d
+            });
+        println!(
+            "integrated wheel, travel vs slot-by-slot tread, h = {h} s, {points} points: worst {:.4} % of mu*Fz ({worst_at})",
+            100.0 * worst
+        );
+        assert!(worst <= 0.002, "h = {h}: {worst} at {worst_at}");
+        // Below 3 m/s (the low-speed damping) both step slot by slot; elsewhere a sliding tip's
+        // one update over a long stretch leaves rounding at least.
+        assert!(
+            differing >= points / 2,
+            "the schemes differ at {differing} of {points} points only"
+        );
+    }
+}
+
+#[test]
+fn an_integrated_wheel_at_1_ms_is_as_close_to_fine_steps_with_travels_as_slot_by_slot() {
+    // Against 20 µs steps of the slot-limited stepping (the converged solution), the travel with
+    // its implicit wheel at 1 ms steps, and the slot-limited stepping with its explicit wheel at
+    // 1 ms: the travel may not be the farther by more than 0.05 % of mu*Fz at any point.
+    let (mut worst_fast, mut worst_slots) = (0.0f64, 0.0f64);
+    let (worst, worst_at, points) =
+        over_the_grid_after_torque_steps(&[10.0, 40.0], |fast, first, mu_fz| {
+            let slots = ModelParams {
+                stepping: Stepping::SlotLimited,
+                ..*fast
+            };
+            let fine = after_a_torque_step(&slots, first, 1e-3, 50);
+            let d_fast = largest(&after_a_torque_step(fast, first, 1e-3, 1), &fine, mu_fz);
+            let d_slots = largest(&after_a_torque_step(&slots, first, 1e-3, 1), &fine, mu_fz);
+            worst_fast = worst_fast.max(d_fast);
+            worst_slots = worst_slots.max(d_slots);
+            d_fast - d_slots
+        });
+    println!(
+        "integrated wheel at 1 ms against 20 us steps, {points} points: travel worst {:.3} %, slot-limited worst {:.3} % of mu*Fz; travel farther by {:.3} % at most ({worst_at})",
+        100.0 * worst_fast,
+        100.0 * worst_slots,
+        100.0 * worst
+    );
+    assert!(worst <= 0.0005, "{worst} at {worst_at}");
 }

@@ -6,7 +6,9 @@ use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::math;
 use super::pressure::PressureShape;
-use super::tread::{Sweep, TreadElement, TreadLaw, TreadState, TreadSummary, SHORTEST_MOVE_S};
+use super::tread::{
+    Sweep, Travel, TreadElement, TreadLaw, TreadState, TreadSummary, SHORTEST_MOVE_S,
+};
 use super::wheel::{self, WheelMode, WheelParams};
 
 /// Every constant of the model.
@@ -28,14 +30,22 @@ pub struct ModelParams {
 /// How [`ContactModel::advance_ramp`] moves the tread under held inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Stepping {
-    /// Once every element has entered under the held inputs (a prescribed wheel), the tread
-    /// repeats itself slot after slot: a step takes the steady march (cached) moved on to its end
-    /// phase, whatever its length and the speed.
+    /// Elements cross several slots per update, so that a step's cost does not grow with the
+    /// speed. A prescribed wheel: once every element has entered under the held inputs, the
+    /// tread repeats itself slot after slot, and a step takes the steady march (cached) moved on
+    /// to its end phase. An integrated wheel under held inputs: travels of up to
+    /// [`MAX_TRAVEL_S`], the wheel's trapezoid implicit in the sticking tread's stiffness and the
+    /// tread moved at the mean spin it predicts ([`TreadState::travel`]). Slot by slot under the
+    /// low-speed damping, within ramps, near lock, and on a prescribed wheel until the inputs
+    /// were held for a transit.
     #[default]
-    Periodic,
-    /// Slot by slot always, the periodic shortcut only within one advance: the scheme before,
-    /// kept as the reference the tests compare `Periodic` with.
+    MultiSlot,
+    /// Slot by slot always, the wheel explicit per substep, the periodic shortcut only within one
+    /// advance: the scheme before, kept as the reference the tests compare `MultiSlot` with.
     SlotLimited,
+    /// `MultiSlot`'s travels of an integrated wheel with the tread moved slot by slot in them:
+    /// the reference for the travel's tread alone, the wheel's scheme being the same.
+    SlotLimitedTread,
 }
 
 /// A damping of the tread's deformation rate at a fixed place in the contact, faded out above
@@ -82,6 +92,8 @@ pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
 /// ABS-like step at low speed up to three times the substeps and moved stop distances by
 /// under 0.1 %.)
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
+/// The longest travel of an integrated wheel [s]: its trapezoid takes Fx linear in time over it.
+pub const MAX_TRAVEL_S: f64 = 1e-3;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
 const SUBSTEPS_PER_RADIAN: f64 = 5.0;
 /// A contact crossed faster than this is taken as quasi-steady within the substep [s].
@@ -490,7 +502,7 @@ pub struct ContactModel {
     inputs: Inputs,
     contact: Contact,
     /// Slots the tread crossed under `inputs` with a prescribed wheel: past N + 1, every element
-    /// entered under them (see [`Stepping::Periodic`]).
+    /// entered under them (see [`Stepping::MultiSlot`]).
     held_slots: f64,
 }
 
@@ -714,6 +726,8 @@ impl ContactModel {
             let substep;
             // What the substep leaves, when its move takes the quadrature on the way.
             let mut swept: Option<TreadSummary> = None;
+            // The spin a travel left, the wheel moved with it.
+            let mut travelled: Option<f64> = None;
             if !contact.is_loaded() {
                 self.tread.unload();
                 substep = remaining.min(max_substep);
@@ -732,7 +746,7 @@ impl ContactModel {
                     slots_per_s,
                 );
             } else if periodic
-                && p.stepping == Stepping::Periodic
+                && p.stepping == Stepping::MultiSlot
                 && held_slots > (self.tread.len() + 1) as f64
                 && slots_per_s > 0.0
                 && p.damping.at(inputs.speed_m_per_s) == 0.0
@@ -757,6 +771,15 @@ impl ContactModel {
                     },
                     slots_per_s,
                 );
+            } else if let Some((travel_s, spin)) = (p.stepping != Stepping::SlotLimited
+                && p.wheel.mode == WheelMode::Integrated
+                && !schedule.is_ramp()
+                && p.damping.at(inputs.speed_m_per_s) == 0.0)
+                .then(|| self.travel(&contact, &inputs, &law, remaining.min(MAX_TRAVEL_S)))
+                .flatten()
+            {
+                substep = travel_s;
+                travelled = Some(spin);
             } else if periodic
                 && slots_crossed > (self.tread.len() + 1) as f64
                 && (dt - elapsed) * slots_per_s >= 2.0
@@ -791,9 +814,10 @@ impl ContactModel {
                 swept = Some(self.tread.sweep(&contact, p.kinematics, &law, sweep));
             }
             // Only an integrated wheel needs the force inside the step.
-            self.wheel_speed_rad_per_s = match p.wheel.mode {
-                WheelMode::Prescribed => omega,
-                WheelMode::Integrated => {
+            self.wheel_speed_rad_per_s = match (p.wheel.mode, travelled) {
+                (WheelMode::Prescribed, _) => omega,
+                (WheelMode::Integrated, Some(spin)) => spin,
+                (WheelMode::Integrated, None) => {
                     let summary =
                         swept.unwrap_or_else(|| self.tread.summary(law.stiffness_n_per_m3));
                     let force = self.direction * summary.integrals.force_n(contact.load_n);
@@ -829,6 +853,70 @@ impl ContactModel {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
         }
         Ok(report)
+    }
+
+    /// One travel of an integrated wheel under held inputs, of `dt` or less: the tread moves at
+    /// the mean spin the wheel's trapezoid predicts, J·Δω = dt·(−h·(Fx0 + Fx1)/2 + Td − Tb), with
+    /// Fx1's dependence on that mean implicit: the sticking tread's deformation falls by h·δω·dt
+    /// (its torsional stiffness), which makes the torsional mode stable at any travel. Returns
+    /// the travel's length and the spin at its end, or `None`, having moved nothing, where the
+    /// spin is not forward over it (at or near lock, a reversal: slot by slot there).
+    fn travel(
+        &mut self,
+        contact: &Contact,
+        inputs: &Inputs,
+        law: &TreadLaw,
+        dt: f64,
+    ) -> Option<(f64, f64)> {
+        let h = contact.loaded_radius_m;
+        let kx = law.stiffness_n_per_m3;
+        // The tread on this contact first (a remap when the load changed), then its force.
+        self.tread
+            .refresh_nodes(contact, self.params.kinematics, law);
+        let start = self.tread.summary(kx);
+        let fx_start = self.direction * start.integrals.force_n(contact.load_n);
+        // ∂Fx1/∂ω̄ [N·s/rad]: Fx = −Fz·∫τ/∫p, and a stuck tip's τ falls by Kx·h·δω̄·dt.
+        let per_stress = if start.integrals.pressure_n_per_m > 0.0 {
+            contact.load_n / start.integrals.pressure_n_per_m
+        } else {
+            0.0
+        };
+        let stiffness = per_stress * kx * h * start.stuck_width_m * dt;
+        // Fx̄ = (Fx0 + Fx1)/2 moves by stiffness/4 per unit Δω: an added inertia.
+        let inertia = self.params.wheel.inertia_kg_m2 + 0.25 * dt * h * stiffness;
+        let omega_start = self.wheel_speed_rad_per_s;
+        let spin = |mean_force: f64, shift: f64| {
+            wheel::spin(
+                omega_start,
+                -(mean_force - shift) * h + inputs.drive_torque_nm,
+                inputs.brake_torque_nm,
+                inertia,
+                dt,
+            )
+        };
+        let predicted = spin(fx_start, 0.0);
+        let travel_omega = self.direction * 0.5 * (omega_start + predicted);
+        let slots_per_s = xi_rate(contact, travel_omega) / self.tread.spacing();
+        if !(travel_omega > 0.0 && slots_per_s.is_finite() && omega_start * predicted > 0.0) {
+            return None;
+        }
+        let end = self.tread.travel(
+            contact,
+            self.params.kinematics,
+            law,
+            Travel {
+                dt,
+                slots_per_s,
+                speed_m_per_s: self.direction * inputs.speed_m_per_s,
+                omega_rad_per_s: travel_omega,
+                slot_by_slot: self.params.stepping == Stepping::SlotLimitedTread,
+            },
+        );
+        let fx_end = self.direction * end.integrals.force_n(contact.load_n);
+        // The trapezoid's mean force, corrected to first order for the spin the wheel ends at
+        // rather than the predicted one.
+        let shift = 0.25 * stiffness * (predicted - omega_start);
+        Some((dt, spin(0.5 * (fx_start + fx_end), shift)))
     }
 
     /// Picks the travel frame for this spin; a reversal mirrors the tread state.
