@@ -261,6 +261,8 @@ pub struct TreadState {
     phase: f64,
     /// x at the N + 1 ξ nodes of the current contact.
     nodes_m: Vec<f64>,
+    /// Work space: the nodes of the contact before the last change, for the remap.
+    nodes_before_m: Vec<f64>,
     /// The contact and kinematics `nodes_m` were filled for.
     nodes_for: Option<(Contact, Kinematics)>,
     /// Work space of [`TreadState::refresh_nodes`]'s remap and of the sweep's damping (the
@@ -437,6 +439,7 @@ impl Clone for TreadState {
             elements: self.elements.clone(),
             phase: self.phase,
             nodes_m: self.nodes_m.clone(),
+            nodes_before_m: vec![0.0; self.nodes_before_m.len()],
             nodes_for: self.nodes_for,
             scratch: self.scratch.clone(),
             moves: vec![Move::default(); self.moves.len()],
@@ -452,6 +455,7 @@ impl Clone for TreadState {
         self.elements.clone_from(&source.elements);
         self.phase = source.phase;
         self.nodes_m.clone_from(&source.nodes_m);
+        self.nodes_before_m.resize(source.nodes_before_m.len(), 0.0);
         self.nodes_for = source.nodes_for;
         self.scratch.clone_from(&source.scratch);
         // Work space: only its size matters.
@@ -472,6 +476,7 @@ impl TreadState {
             elements,
             phase,
             nodes_m: vec![0.0; n + 1],
+            nodes_before_m: vec![0.0; n + 1],
             nodes_for: None,
             scratch: vec![TreadElement::default(); n],
             moves: vec![Move::default(); n],
@@ -487,6 +492,7 @@ impl TreadState {
             elements: vec![TreadElement::default(); element_count],
             phase: 0.0,
             nodes_m: vec![0.0; element_count + 1],
+            nodes_before_m: vec![0.0; element_count + 1],
             nodes_for: None,
             scratch: vec![TreadElement::default(); element_count],
             moves: vec![Move::default(); element_count],
@@ -554,11 +560,12 @@ impl TreadState {
         }
         let previous = self.nodes_for;
         self.summary = None;
+        std::mem::swap(&mut self.nodes_m, &mut self.nodes_before_m);
         kinematics.fill_nodes(contact, &mut self.nodes_m);
         self.nodes_for = Some((*contact, kinematics));
         if let Some((old, old_kinematics)) = previous {
             if old.is_loaded() && contact.is_loaded() && old_kinematics == kinematics {
-                self.remap(&old, kinematics);
+                self.remap(&old);
             }
         }
         self.bound_to(law);
@@ -572,36 +579,46 @@ impl TreadState {
         let Some((contact, _)) = self.nodes_for else {
             return;
         };
-        self.summary = None;
-        for j in 0..self.elements.len() {
-            let x = Self::position(&self.nodes_m, j, self.phase);
-            self.elements[j].bound(contact.pressure.at(x), law);
-        }
+        // The summary on the way, in the trapezoid's own pass.
+        let kx = law.stiffness_n_per_m3;
+        let mut summary = TreadSummary::default();
+        let elements = &mut self.elements;
+        Self::weights(&self.nodes_m, self.phase, |j, x, w| {
+            let pressure_pa = contact.pressure.at(x);
+            elements[j].bound(pressure_pa, law);
+            summary.add(j, &elements[j], kx, pressure_pa, w);
+        });
+        self.summary = Some(summary);
     }
 
     /// The elements' states at the new slot positions, interpolated from the old contact.
-    fn remap(&mut self, old: &Contact, kinematics: Kinematics) {
+    fn remap(&mut self, old: &Contact) {
         self.scratch.copy_from_slice(&self.elements);
         let n = self.elements.len();
         let theta = self.phase;
-        let spacing = self.spacing();
         let fresh = TreadElement::default();
-        // One atan(a/h) for the whole remap, not one per element.
-        let xi_old = kinematics.xi_map(old);
+        let old_nodes = &self.nodes_before_m;
+        // The old node interval that holds x: new positions fall from the leading edge to the
+        // trailing one, so it only moves on.
+        let mut k = 0;
         for j in 0..n {
             let x = Self::position(&self.nodes_m, j, theta);
             if x.abs() >= old.half_length_m {
                 self.elements[j] = fresh;
                 continue;
             }
-            // Its fractional index on the old contact; the edges are undeformed (the leading
-            // edge) or carry no stress (the trailing edge, p = 0).
-            let g = (1.0 - xi_old.at(x)) / spacing;
+            while k + 1 < n && old_nodes[k + 1] >= x {
+                k += 1;
+            }
+            // Its fractional index on the old contact, by the inverse of `position` (x linear
+            // between nodes); the edges are undeformed (the leading edge) or carry no stress
+            // (the trailing edge, p = 0).
+            let g = k as f64 + (old_nodes[k] - x) / (old_nodes[k] - old_nodes[k + 1]);
             let Bracket {
                 lower,
                 upper,
                 weight,
-            } = self.bracket(g);
+            } = Self::bracket_in(n, theta, g);
             let old = |k: Option<usize>| k.map_or(fresh, |k| self.scratch[k]);
             let (lower, upper) = (old(lower), old(upper));
             let nearer = if weight < 0.5 { lower } else { upper };
@@ -618,8 +635,10 @@ impl TreadState {
     /// f = j + θ) and the edges (f = 0 leading, f = N trailing): the one rule for interpolating
     /// along the tread.
     pub fn bracket(&self, f: f64) -> Bracket {
-        let n = self.elements.len();
-        let theta = self.phase;
+        Self::bracket_in(self.elements.len(), self.phase, f)
+    }
+
+    fn bracket_in(n: usize, theta: f64, f: f64) -> Bracket {
         // Within the tread (f < θ then needs θ > 0).
         let f = f.clamp(0.0, n as f64);
         let (lower, upper, weight) = if f < theta {
@@ -1031,14 +1050,20 @@ impl TreadState {
     /// the sum changes smoothly; an element leaving at −a and one entering at +a both carry
     /// nothing, so the sum does not jump at an exchange.
     #[inline]
-    pub fn for_each_weight(&self, mut each: impl FnMut(usize, f64, f64)) {
-        let n = self.elements.len();
-        let trailing_edge = self.nodes_m[n];
-        let mut x_before = self.nodes_m[0];
-        let mut x_here = Self::position(&self.nodes_m, 0, self.phase);
+    pub fn for_each_weight(&self, each: impl FnMut(usize, f64, f64)) {
+        Self::weights(&self.nodes_m, self.phase, each);
+    }
+
+    /// [`TreadState::for_each_weight`] on these nodes at this phase.
+    #[inline(always)]
+    fn weights(nodes: &[f64], phase: f64, mut each: impl FnMut(usize, f64, f64)) {
+        let n = nodes.len() - 1;
+        let trailing_edge = nodes[n];
+        let mut x_before = nodes[0];
+        let mut x_here = Self::position(nodes, 0, phase);
         for j in 0..n {
             let x_after = if j + 1 < n {
-                Self::position(&self.nodes_m, j + 1, self.phase)
+                Self::position(nodes, j + 1, phase)
             } else {
                 trailing_edge
             };
