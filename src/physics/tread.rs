@@ -49,7 +49,7 @@ impl<'a> TreadLaw<'a> {
     /// as p → 0. β = −dμ/dVs of the law varies with Vs (the exponential law's by a factor e over
     /// vS): it is taken at the mean of the start and a first prediction of the end, which makes
     /// the update second-order in dt.
-    #[inline]
+    #[inline(always)]
     fn relaxed_sliding_speed(
         &self,
         start: f64,
@@ -676,7 +676,13 @@ impl TreadState {
     /// exactly, and a sweep that ends on a node puts its elements where the next one starts.
     #[inline]
     fn position(nodes: &[f64], j: usize, phase: f64) -> f64 {
-        nodes[j] * (1.0 - phase) + nodes[j + 1] * phase
+        Self::between(&nodes[j..j + 2], phase)
+    }
+
+    /// [`TreadState::position`] between two neighbouring nodes.
+    #[inline(always)]
+    fn between(node: &[f64], phase: f64) -> f64 {
+        node[0] * (1.0 - phase) + node[1] * phase
     }
 
     /// Moves every element through one substep, and returns the summary of where they end (kept
@@ -703,9 +709,9 @@ impl TreadState {
         let base_speed = kinematics.base_speed_law(contact, sweep.omega_rad_per_s);
         let centre_travel = sweep.speed_m_per_s * sweep.dt;
         let n = self.elements.len();
-        for (j, m) in self.moves.iter_mut().enumerate() {
-            let x_start = Self::position(&self.nodes_m, j, phase_start);
-            let x_end = Self::position(&self.nodes_m, j, sweep.phase_end);
+        for (m, node) in self.moves.iter_mut().zip(self.nodes_m.windows(2)) {
+            let x_start = Self::between(node, phase_start);
+            let x_end = Self::between(node, sweep.phase_end);
             let slip = Slip::along(
                 sweep.speed_m_per_s,
                 centre_travel,
@@ -732,10 +738,41 @@ impl TreadState {
                 end_m_per_s: m.slip_end_m_per_s,
             };
             element.step(slip, interval, m.pressure_pa, law);
+            element.damping_stress_pa = 0.0;
+        }
+        if damped {
+            for j in 0..n {
+                let before = self.scratch[j];
+                let behind = self.scratch.get(j + 1);
+                let element = &mut self.elements[j];
+                // The field's rate is taken only where the tread sticks on both sides: across a
+                // stick/slip boundary the difference is no rate, and it would reverse the stress.
+                if element.is_sliding()
+                    || before.is_sliding()
+                    || behind.is_some_and(|e| e.is_sliding())
+                {
+                    continue;
+                }
+                element.damping_stress_pa = if sweep.dt < MIN_RATE_SUBSTEP_S {
+                    // Positions differ by rounding only: no rate to take, the stress stays.
+                    before.damping_stress_pa
+                } else {
+                    // The deformation field where element j ends, before this substep: between
+                    // the old j and the old j + 1 (the material moves toward the trailing edge).
+                    let old = before.deformation_m;
+                    let behind = behind.map_or(old, |e| e.deformation_m);
+                    let field_before = old + moved * (behind - old);
+                    let rate = (element.deformation_m - field_before) * interval.per_dt;
+                    let elastic = kx * element.deformation_m;
+                    let limit = static_limit * self.moves[j].pressure_pa;
+                    // Within the friction limit: the damper cannot make the tip slide.
+                    (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
+                };
+            }
         }
         // Ending on a node, the elements move up one place and a fresh one enters at the
         // leading edge: the summary counts them where they will be (the trapezoid of
-        // for_each_weight, its points in the same order).
+        // for_each_weight, its points in the same order), and the last one leaves.
         let shifts = sweep.phase_end >= 1.0;
         let leading_edge = self.nodes_m[0];
         let trailing_edge = self.nodes_m[n];
@@ -746,43 +783,23 @@ impl TreadState {
             let pressure = contact.pressure.at(leading_edge);
             summary.add(0, &TreadElement::default(), kx, pressure, weight);
         }
-        for j in 0..n {
-            let Move {
-                x_end_m: x_end,
-                pressure_pa: pressure,
-                ..
-            } = self.moves[j];
-            let x_end_next = self.moves.get(j + 1).map_or(trailing_edge, |m| m.x_end_m);
-            let element = &mut self.elements[j];
-            // The field's rate is taken only where the tread sticks on both sides: across a
-            // stick/slip boundary the difference is no rate, and it would reverse the stress.
-            element.damping_stress_pa = if !damped
-                || element.is_sliding()
-                || self.scratch[j].is_sliding()
-                || self.scratch.get(j + 1).is_some_and(|e| e.is_sliding())
-            {
-                0.0
-            } else if sweep.dt < MIN_RATE_SUBSTEP_S {
-                // Positions differ by rounding only: no rate to take, the stress stays.
-                self.scratch[j].damping_stress_pa
-            } else {
-                // The deformation field where element j ends, before this substep: between
-                // the old j and the old j + 1 (the material moves toward the trailing edge).
-                let old = self.scratch[j].deformation_m;
-                let behind = self.scratch.get(j + 1).map_or(old, |e| e.deformation_m);
-                let field_before = old + moved * (behind - old);
-                let rate = (element.deformation_m - field_before) * interval.per_dt;
-                let elastic = kx * element.deformation_m;
-                let limit = static_limit * pressure;
-                // Within the friction limit: the damper cannot make the tip slide.
-                (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
-            };
-            // The last element leaves at a shift.
-            if !(shifts && j + 1 == n) {
-                let weight = 0.5 * (x_end_before - x_end_next);
-                summary.add(j + usize::from(shifts), element, kx, pressure, weight);
-            }
-            x_end_before = x_end;
+        let next_x = self.moves[1..]
+            .iter()
+            .map(|m| m.x_end_m)
+            .chain(std::iter::once(trailing_edge));
+        let counted = n - usize::from(shifts);
+        let first_index = usize::from(shifts);
+        for (j, ((element, m), x_end_next)) in self
+            .elements
+            .iter()
+            .zip(&self.moves)
+            .zip(next_x)
+            .take(counted)
+            .enumerate()
+        {
+            let weight = 0.5 * (x_end_before - x_end_next);
+            summary.add(j + first_index, element, kx, m.pressure_pa, weight);
+            x_end_before = m.x_end_m;
         }
         self.take_phase(sweep.phase_end);
         self.summary = Some(summary);
