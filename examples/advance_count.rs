@@ -1,7 +1,8 @@
 //! Instruction counts for `valgrind --tool=callgrind` (`cargo xtask bench` runs it):
-//! 1000 × (advance(1 ms) + report()) at V = 30 m/s, N = 40 (a step and the outputs the FMU computes
-//! for its first fmi2GetReal), with held inputs on a prescribed wheel (`held`, the default) or the
-//! benchmarks' ABS-like inputs on an integrated wheel (`abs`).
+//! 1000 × (advance(1 ms) + report()) at N = 40 (a step and the outputs the FMU computes for its
+//! first fmi2GetReal), with held inputs on a prescribed wheel (`held`, the default) or the
+//! benchmarks' ABS-like inputs on an integrated wheel (`abs`), at V [m/s] from the second
+//! argument (30 by default).
 #[path = "../benches/workload/cases.rs"]
 mod workload;
 
@@ -18,7 +19,9 @@ fn main() {
     let c = Contact::new(&p.tire, p.pressure, table6.load_n, table6.inflation_pa).unwrap();
     let slip = if abs { 0.0 } else { HELD_SLIP };
     let base = Inputs {
-        speed_m_per_s: 30.0,
+        speed_m_per_s: std::env::args()
+            .nth(2)
+            .map_or(30.0, |v| v.parse().expect("V in m/s")),
         wheel_speed_rad_per_s: (1.0 - slip) * 30.0 / c.free_rolling_radius_m,
         ..table6
     };

@@ -14,9 +14,13 @@ pub fn bench(fmu: &Path) -> Result {
     run(cargo()
         .args(["bench", "--bench", "physics", "--bench", "c_abi"])
         .env("BRAKE_CONTACT_FMU", fmu))?;
-    let held = callgrind("held")?;
-    let abs = callgrind("abs")?;
-    let table = table(held, abs)?;
+    let mut counts = Vec::new();
+    for case in ["held", "abs"] {
+        for v in SPEEDS_M_PER_S {
+            counts.push((case, v, callgrind(case, v)?));
+        }
+    }
+    let table = table(&counts)?;
     let out = root().join("target").join("bench.md");
     std::fs::write(&out, &table).map_err(|e| format!("{}: {e}", out.display()))?;
     println!("{table}");
@@ -24,15 +28,19 @@ pub fn bench(fmu: &Path) -> Result {
     Ok(())
 }
 
-/// Instructions of 1000 × (advance(1 ms) + report()) (examples/advance_count.rs) under callgrind.
-fn callgrind(case: &str) -> Result<u64> {
+/// Instructions of 1000 × (advance(1 ms) + report()) (examples/advance_count.rs) under callgrind,
+/// N = 40 at `speed` m/s.
+fn callgrind(case: &str, speed: f64) -> Result<u64> {
     run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
-    let out = root().join("target").join(format!("callgrind.{case}.out"));
+    let out = root()
+        .join("target")
+        .join(format!("callgrind.{case}.V{speed}.out"));
     run(Command::new("valgrind")
         .arg("--tool=callgrind")
         .arg(format!("--callgrind-out-file={}", out.display()))
         .arg(root().join("target/release/examples/advance_count"))
-        .arg(case))?;
+        .arg(case)
+        .arg(speed.to_string()))?;
     let text = std::fs::read_to_string(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     text.lines()
         .find_map(|l| l.strip_prefix("summary: "))
@@ -55,7 +63,8 @@ fn median_ns(group: &str, id: &str) -> Result<f64> {
         .ok_or_else(|| format!("{}: no median", path.display()))
 }
 
-fn table(held_instructions: u64, abs_instructions: u64) -> Result<String> {
+/// `counts`: (case, V, instructions) from [`callgrind`].
+fn table(counts: &[(&str, f64, u64)]) -> Result<String> {
     let mf_core = median_ns("yardstick", "magic_formula")?;
     let cell = |group: &str, id: &str| -> Result<String> {
         let ns = median_ns(group, id)?;
@@ -88,13 +97,24 @@ fn table(held_instructions: u64, abs_instructions: u64) -> Result<String> {
     }
     t += &format!(
         "\nOne Magic Formula evaluation: {mf_core:.1} ns (the × figures are multiples of it). \
-         fmi2GetReal, one scalar, cached: {:.0} ns; all 15 scalar outputs: {:.0} ns.\n\
-         callgrind, 1000 × (advance(1 ms) + outputs) at V = 30 m/s, N = 40: {:.1} M instructions held, \
-         {:.1} M ABS-like.\n",
+         fmi2GetReal, one scalar, cached: {:.0} ns; all 15 scalar outputs: {:.0} ns.\n",
         median_ns("abi_get", "one_scalar_cached")?,
         median_ns("abi_get", "all_15_scalars_cached")?,
-        held_instructions as f64 / 1e6,
-        abs_instructions as f64 / 1e6
     );
+    t += "\ncallgrind, 1000 × (advance(1 ms) + outputs), N = 40, millions of instructions:\n\n\
+          | case | 10 m/s | 30 m/s | 60 m/s |\n| --- | --- | --- | --- |\n";
+    for case in ["held", "abs"] {
+        let cells: Vec<String> = SPEEDS_M_PER_S
+            .iter()
+            .map(|v| {
+                counts
+                    .iter()
+                    .find(|(c, speed, _)| *c == case && speed == v)
+                    .map_or("?".into(), |(_, _, n)| format!("{:.1} M", *n as f64 / 1e6))
+            })
+            .collect();
+        let name = if case == "held" { "held" } else { "ABS-like" };
+        t += &format!("| {name} | {} |\n", cells.join(" | "));
+    }
     Ok(t)
 }
