@@ -713,10 +713,10 @@ fn a_long_held_step_skips_the_repeating_slots_and_lands_where_short_steps_do() {
     assert!((a - b).abs() <= 1e-6 * b.abs(), "{a} vs {b}");
 }
 
-/// An integrated wheel's substep is set by its torsional mode on the tread, not capped at
-/// 0.1 ms: the spin through a brake applied at once, stepped at 1 ms, follows the one stepped
-/// at 20 µs (finer than any substep) within 0.1 % of the free-rolling spin, sample by sample
-/// (0.005 % here).
+/// An integrated wheel's substep is not capped at 0.1 ms (held inputs: travels of 1 ms, the
+/// torsional mode implicit): the spin through a brake applied at once, stepped at 1 ms, follows
+/// the one stepped at 20 µs within 0.1 % of the free-rolling spin, sample by sample (0.011 %
+/// here).
 #[test]
 fn integrated_wheel_transient_at_1_ms_follows_20_us_steps() {
     let (mut p, base) = table6();
@@ -800,7 +800,7 @@ fn the_transient_after_a_slip_step_does_not_depend_on_n() {
 }
 
 /// Short communication steps converge: an integrated wheel braked at once at 60 m/s gives the
-/// same Fx at 20 µs and 5 µs steps as at 2 µs, millisecond by millisecond (0.026 % and 0.005 % of
+/// same Fx at 20 µs and 5 µs steps as at 2 µs, millisecond by millisecond (0.013 % and 0.002 % of
 /// μ·Fz here). The rest of a sum of substeps is rounding, and a substep made of it (1e-21 s just
 /// after a slot boundary) used to let sliding tips on their friction bound stick again at random:
 /// single samples then jumped by up to 1.6 % of μ·Fz.

@@ -416,6 +416,8 @@ struct NodeWork {
     slip_m_per_s: f64,
     /// A stuck tip's travel over the slot that ends here [m].
     slot_travel_m: f64,
+    /// The static limit of a stuck tip's deformation here [m].
+    stick_limit_m: f64,
     /// A slot's length in Eq. 19's relaxation times at this pressure.
     slot_relaxations: f64,
     /// A sliding tip's friction bound here, its sliding speed taken as the drag [m].
@@ -893,6 +895,7 @@ impl TreadState {
                 } else {
                     0.0
                 },
+                stick_limit_m: law.stick_limit_m_per_pa * pressure_pa,
                 slot_relaxations: slot.dt / (relaxation_s_per_pa * pressure_pa),
                 slide_bound_m: law
                     .friction
@@ -1004,15 +1007,36 @@ impl TreadState {
                 }
                 // Stuck: exact while the trial stays within the static limit at each node.
                 let mut trial = element.deformation_m;
-                let breaks = (m..=last).find(|&k| {
+                let mut breaks = None;
+                let mut k = m;
+                let part = |k: usize, trial: &mut f64| {
                     let (travel, pressure_pa) = stuck_move(k);
-                    let next = trial + travel;
+                    let next = *trial + travel;
                     let beyond = next.abs() > law.stick_limit_m_per_pa * pressure_pa;
                     if !beyond {
-                        trial = next;
+                        *trial = next;
                     }
                     beyond
-                });
+                };
+                if k == 0 {
+                    if part(0, &mut trial) {
+                        breaks = Some(0);
+                    }
+                    k = 1;
+                }
+                while breaks.is_none() && k < last {
+                    let node = &work[j + k + 1];
+                    let next = trial + node.slot_travel_m;
+                    if next.abs() > node.stick_limit_m {
+                        breaks = Some(k);
+                    } else {
+                        trial = next;
+                        k += 1;
+                    }
+                }
+                if breaks.is_none() && part(last, &mut trial) {
+                    breaks = Some(last);
+                }
                 element.deformation_m = trial;
                 match breaks {
                     None => m = last + 1,
