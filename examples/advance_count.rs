@@ -18,11 +18,12 @@ fn main() {
     let table6 = Inputs::table6(&p.tire);
     let c = Contact::new(&p.tire, p.pressure, table6.load_n, table6.inflation_pa).unwrap();
     let slip = if abs { 0.0 } else { HELD_SLIP };
+    let speed = std::env::args()
+        .nth(2)
+        .map_or(30.0, |v| v.parse().expect("V in m/s"));
     let base = Inputs {
-        speed_m_per_s: std::env::args()
-            .nth(2)
-            .map_or(30.0, |v| v.parse().expect("V in m/s")),
-        wheel_speed_rad_per_s: (1.0 - slip) * 30.0 / c.free_rolling_radius_m,
+        speed_m_per_s: speed,
+        wheel_speed_rad_per_s: (1.0 - slip) * speed / c.free_rolling_radius_m,
         ..table6
     };
     let mut m = ContactModel::new(p, &base, Start::Steady).unwrap();
