@@ -981,13 +981,17 @@ impl TreadState {
                     // the bound there (its sliding speed taken as the drag) stays under its
                     // deformation plus the ground's travel.
                     let skips = one_sign
-                        && m > 0
                         && remembered_from > m + 1
                         && element.slide_direction == slip_direction
                         && {
                             let mut bound = element.deformation_m.abs();
                             (m..remembered_from).all(|k| {
-                                let drag = slip_direction * work[j + k + 1].slot_travel_m;
+                                let travel = if k == 0 {
+                                    stuck_move(0).0
+                                } else {
+                                    work[j + k + 1].slot_travel_m
+                                };
+                                let drag = slip_direction * travel;
                                 let next = work[j + k + 1].slide_bound_m;
                                 let slides = drag > 0.0 && bound + drag > next;
                                 bound = next;
@@ -995,9 +999,14 @@ impl TreadState {
                             })
                         };
                     if skips {
-                        let dt = (remembered_from - m) as f64 * slot.dt;
+                        let (from, dt) = if m == 0 {
+                            let whole_slots = (remembered_from - 1) as f64 * slot.dt;
+                            (x_start, first_part.dt + whole_slots)
+                        } else {
+                            (nodes[j + m], (remembered_from - m) as f64 * slot.dt)
+                        };
                         let to = nodes[j + remembered_from];
-                        part_step(&mut element, nodes[j + m], to, Interval::new(dt));
+                        part_step(&mut element, from, to, Interval::new(dt));
                         m = remembered_from;
                     } else {
                         piece_step(&mut element, m);
