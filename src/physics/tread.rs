@@ -405,7 +405,7 @@ pub struct Travel {
 /// β·p/Kx of Eq. 19: over a long travel, a tip that slides takes its path's last this many
 /// relaxation times slot by slot, and what comes before in one update (e⁻⁴, 2 % of the error
 /// of that update, is left). Over the envelope grid the travel then follows the slot-by-slot
-/// tread within 0.004 % of μ·Fz (2: 0.045 %, 9: 0.002 %; tests/stepping.rs).
+/// tread within 0.004 % of μ·Fz (tests/stepping.rs; with 2 it was 0.045 %, with 9 0.002 %).
 const SLIDE_MEMORY_RELAXATIONS: f64 = 4.0;
 
 /// What a travel takes at each node of the contact, once for all the elements that pass it.
