@@ -791,17 +791,9 @@ impl ContactModel {
                 let whole = ((dt - elapsed) * slots_per_s - 1.0).floor();
                 substep = whole / slots_per_s;
             } else {
-                let to_boundary = if slots_per_s > 0.0 {
-                    (1.0 - self.tread.phase()) / slots_per_s
-                } else {
-                    f64::INFINITY
-                };
-                let (dt_sub, phase_end) = if to_boundary <= remaining.min(max_substep) {
-                    (to_boundary, 1.0)
-                } else {
-                    let h = remaining.min(max_substep);
-                    (h, (self.tread.phase() + h * slots_per_s).min(1.0))
-                };
+                let (dt_sub, phase_end) = self
+                    .tread
+                    .slot_substep(remaining.min(max_substep), slots_per_s);
                 substep = dt_sub;
                 let mid = schedule.inputs_at(elapsed + 0.5 * dt_sub);
                 let sweep = Sweep {

@@ -1064,6 +1064,21 @@ impl TreadState {
         summary
     }
 
+    /// A slot-by-slot substep of `longest` at most: to the next slot boundary (phase 1) if it
+    /// comes first, else `longest` on; (its length, the phase it ends at). `slots_per_s` ≥ 0.
+    pub fn slot_substep(&self, longest: f64, slots_per_s: f64) -> (f64, f64) {
+        let to_boundary = if slots_per_s > 0.0 {
+            (1.0 - self.phase) / slots_per_s
+        } else {
+            f64::INFINITY
+        };
+        if to_boundary <= longest {
+            (to_boundary, 1.0)
+        } else {
+            (longest, (self.phase + longest * slots_per_s).min(1.0))
+        }
+    }
+
     /// The travel in sweeps of a slot at most, as the slot-limited stepping moves the tread.
     fn sweep_slots(
         &mut self,
@@ -1075,13 +1090,7 @@ impl TreadState {
         let mut elapsed = 0.0;
         let mut summary = self.summary(law.stiffness_n_per_m3);
         while travel.dt - elapsed >= SHORTEST_MOVE_S {
-            let to_boundary = (1.0 - self.phase) / travel.slots_per_s;
-            let remaining = travel.dt - elapsed;
-            let (dt, phase_end) = if to_boundary <= remaining {
-                (to_boundary, 1.0)
-            } else {
-                (remaining, self.phase + remaining * travel.slots_per_s)
-            };
+            let (dt, phase_end) = self.slot_substep(travel.dt - elapsed, travel.slots_per_s);
             let sweep = Sweep {
                 dt,
                 phase_end,
