@@ -219,6 +219,7 @@ impl TreadElement {
 
     /// Re-bounds the stress by the pressure at a new place (after a change of the contact):
     /// a sliding tip sits at μ(Vs)·p, a stuck one within μ(0)·p or it starts to slide there.
+    #[inline(always)]
     fn bound(&mut self, pressure_pa: f64, law: &TreadLaw) {
         let kx = law.stiffness_n_per_m3;
         if self.is_sliding() {
@@ -565,12 +566,14 @@ impl TreadState {
         std::mem::swap(&mut self.nodes_m, &mut self.nodes_before_m);
         kinematics.fill_nodes(contact, &mut self.nodes_m);
         self.nodes_for = Some((*contact, kinematics));
-        if let Some((old, old_kinematics)) = previous {
-            if old.is_loaded() && contact.is_loaded() && old_kinematics == kinematics {
-                self.remap(&old);
+        match previous {
+            Some((old, old_kinematics))
+                if old.is_loaded() && contact.is_loaded() && old_kinematics == kinematics =>
+            {
+                self.remap_and_bound(&old, law)
             }
+            _ => self.bound_to(law),
         }
-        self.bound_to(law);
     }
 
     /// Bounds every stress by `law` and the pressure where the element is, on the contact the
@@ -593,44 +596,55 @@ impl TreadState {
         self.summary = Some(summary);
     }
 
-    /// The elements' states at the new slot positions, interpolated from the old contact.
-    fn remap(&mut self, old: &Contact) {
+    /// The elements' states at the new slot positions, interpolated from the old contact, then
+    /// bounded as [`TreadState::bound_to`] bounds them: one pass, which takes the summary too.
+    fn remap_and_bound(&mut self, old: &Contact, law: &TreadLaw) {
+        let Some((contact, _)) = self.nodes_for else {
+            return;
+        };
         self.scratch.copy_from_slice(&self.elements);
         let n = self.elements.len();
         let theta = self.phase;
+        let kx = law.stiffness_n_per_m3;
         let fresh = TreadElement::default();
-        let old_nodes = &self.nodes_before_m;
+        let (old_nodes, before, elements) =
+            (&self.nodes_before_m, &self.scratch, &mut self.elements);
+        let mut summary = TreadSummary::default();
         // The old node interval that holds x: new positions fall from the leading edge to the
         // trailing one, so it only moves on.
         let mut k = 0;
-        for j in 0..n {
-            let x = Self::position(&self.nodes_m, j, theta);
-            if x.abs() >= old.half_length_m {
-                self.elements[j] = fresh;
-                continue;
-            }
-            while k + 1 < n && old_nodes[k + 1] >= x {
-                k += 1;
-            }
-            // Its fractional index on the old contact, by the inverse of `position` (x linear
-            // between nodes); the edges are undeformed (the leading edge) or carry no stress
-            // (the trailing edge, p = 0).
-            let g = k as f64 + (old_nodes[k] - x) / (old_nodes[k] - old_nodes[k + 1]);
-            let Bracket {
-                lower,
-                upper,
-                weight,
-            } = Self::bracket_in(n, theta, g);
-            let old = |k: Option<usize>| k.map_or(fresh, |k| self.scratch[k]);
-            let (lower, upper) = (old(lower), old(upper));
-            let nearer = if weight < 0.5 { lower } else { upper };
-            self.elements[j] = TreadElement {
-                deformation_m: lower.deformation_m
-                    + weight * (upper.deformation_m - lower.deformation_m),
-                damping_stress_pa: 0.0,
-                ..nearer
+        Self::weights(&self.nodes_m, theta, |j, x, w| {
+            let mut element = if x.abs() >= old.half_length_m {
+                fresh
+            } else {
+                while k + 1 < n && old_nodes[k + 1] >= x {
+                    k += 1;
+                }
+                // Its fractional index on the old contact, by the inverse of `position` (x
+                // linear between nodes); the edges are undeformed (the leading edge) or carry
+                // no stress (the trailing edge, p = 0).
+                let g = k as f64 + (old_nodes[k] - x) / (old_nodes[k] - old_nodes[k + 1]);
+                let Bracket {
+                    lower,
+                    upper,
+                    weight,
+                } = Self::bracket_in(n, theta, g);
+                let old = |k: Option<usize>| k.map_or(fresh, |k| before[k]);
+                let (lower, upper) = (old(lower), old(upper));
+                let nearer = if weight < 0.5 { lower } else { upper };
+                TreadElement {
+                    deformation_m: lower.deformation_m
+                        + weight * (upper.deformation_m - lower.deformation_m),
+                    damping_stress_pa: 0.0,
+                    ..nearer
+                }
             };
-        }
+            let pressure_pa = contact.pressure.at(x);
+            element.bound(pressure_pa, law);
+            summary.add(j, &element, kx, pressure_pa, w);
+            elements[j] = element;
+        });
+        self.summary = Some(summary);
     }
 
     /// Where a fractional element index f ∈ [0, N] falls between the elements (element j sits at
