@@ -799,23 +799,19 @@ impl TreadState {
             let pressure = contact.pressure.at(leading_edge);
             summary.add(0, &TreadElement::default(), kx, pressure, weight);
         }
-        let next_x = self.moves[1..]
-            .iter()
-            .map(|m| m.x_end_m)
-            .chain(std::iter::once(trailing_edge));
-        let counted = n - usize::from(shifts);
         let first_index = usize::from(shifts);
-        for (j, ((element, m), x_end_next)) in self
-            .elements
-            .iter()
-            .zip(&self.moves)
-            .zip(next_x)
-            .take(counted)
-            .enumerate()
-        {
+        // Element j between where j − 1 and j + 1 end; the last one, unless it leaves, before
+        // the trailing edge.
+        for (j, (element, pair)) in self.elements.iter().zip(self.moves.windows(2)).enumerate() {
+            let (m, x_end_next) = (&pair[0], pair[1].x_end_m);
             let weight = 0.5 * (x_end_before - x_end_next);
             summary.add(j + first_index, element, kx, m.pressure_pa, weight);
             x_end_before = m.x_end_m;
+        }
+        if !shifts {
+            let m = &self.moves[n - 1];
+            let weight = 0.5 * (x_end_before - trailing_edge);
+            summary.add(n - 1, &self.elements[n - 1], kx, m.pressure_pa, weight);
         }
         self.take_phase(sweep.phase_end);
         self.summary = Some(summary);
