@@ -892,18 +892,21 @@ impl ContactModel {
         if !(travel_omega > 0.0 && slots_per_s.is_finite() && omega_start * predicted > 0.0) {
             return None;
         }
-        let end = self.tread.travel(
-            contact,
-            self.params.kinematics,
-            law,
-            Travel {
-                dt,
-                slots_per_s,
-                speed_m_per_s: self.direction * inputs.speed_m_per_s,
-                omega_rad_per_s: travel_omega,
-                slot_by_slot: self.params.stepping == Stepping::SlotLimitedTread,
-            },
-        );
+        let travel = Travel {
+            dt,
+            slots_per_s,
+            speed_m_per_s: self.direction * inputs.speed_m_per_s,
+            omega_rad_per_s: travel_omega,
+        };
+        let kinematics = self.params.kinematics;
+        let end = match self.params.stepping {
+            Stepping::MultiSlot | Stepping::SlotLimited => {
+                self.tread.travel(contact, kinematics, law, travel)
+            }
+            Stepping::SlotLimitedTread => self
+                .tread
+                .travel_slot_by_slot(contact, kinematics, law, travel),
+        };
         let fx_end = self.direction * end.integrals.force_n(contact.load_n);
         // The trapezoid's mean force, corrected to first order for the spin the wheel ends at
         // rather than the predicted one.
