@@ -43,6 +43,9 @@ pub(super) struct NodeWork {
     slot_relaxations: f64,
     /// A sliding tip's friction bound here, its sliding speed taken as the drag [m].
     slide_bound_m: f64,
+    /// The first node from here on where a tip on its slide bound may stop sliding over the slot
+    /// after it (see [`TreadState::travel`]); N if none.
+    slides_until: usize,
 }
 
 impl TreadState {
@@ -126,7 +129,19 @@ impl TreadState {
                     .coefficient((slip_direction * slip_m_per_s).max(0.0))
                     * pressure_pa
                     * law.compliance_m3_per_n,
+                slides_until: n,
             };
+        }
+        // A tip on its bound at node k slides on over the next slot where the ground drags it
+        // and the bound there stays under the bound here plus that drag.
+        let mut until = n;
+        for k in (1..n).rev() {
+            let (here, next) = (&self.node_work[k], &self.node_work[k + 1]);
+            let drag = slip_direction * next.slot_travel_m;
+            if !(drag > 0.0 && here.slide_bound_m + drag > next.slide_bound_m) {
+                until = k;
+            }
+            self.node_work[k].slides_until = until;
         }
         let work = &self.node_work[..];
         let part_step =
@@ -207,19 +222,17 @@ impl TreadState {
                         && remembered_from > m + 1
                         && element.slide_direction == slip_direction
                         && {
-                            let mut bound = element.deformation_m.abs();
-                            (m..remembered_from).all(|k| {
-                                let travel = if k == 0 {
-                                    stuck_move(0).0
-                                } else {
-                                    work[j + k + 1].slot_travel_m
-                                };
-                                let drag = slip_direction * travel;
-                                let next = work[j + k + 1].slide_bound_m;
-                                let slides = drag > 0.0 && bound + drag > next;
-                                bound = next;
-                                slides
-                            })
+                            // Over piece m from its own deformation, then node by node.
+                            let travel = if m == 0 {
+                                stuck_move(0).0
+                            } else {
+                                work[j + m + 1].slot_travel_m
+                            };
+                            let drag = slip_direction * travel;
+                            drag > 0.0
+                                && element.deformation_m.abs() + drag
+                                    > work[j + m + 1].slide_bound_m
+                                && work[j + m + 1].slides_until >= j + remembered_from
                         };
                     if skips {
                         let (from, dt) = if m == 0 {
