@@ -46,3 +46,26 @@ def test_exchanging_the_spin_chatters_at_low_speed_and_the_integrated_wheel_does
     # At 1 ms the exchange is still clean: the alternation comes from the long step.
     fine = simulate_stop(fmu_path, dry, wheel="exchanged", **{**steady_brake, "step_s": 0.001})
     assert fine.chatter() < 0.1 * exchanged.chatter()
+
+
+# The spread of the stop distance (100 km/h, ABS, integrated wheel) over 1, 5 and 10 ms steps,
+# in % of the 1 ms stop, averaged over five start speeds 100 km/h × (1, 1 ± 0.05 %, 1 ± 0.1 %):
+# the controller's decisions at step boundaries make one start speed's spread scatter by up to
+# 0.6 points (wet: 0.89 to 1.53 %), so one stop says little. Measured with this procedure on
+# 9d4f2c9, the last commit that stepped an integrated wheel slot by slot (the speed issue asks for
+# "as today or better"): paper 2.67, dry 2.15, wet 1.36, snow 2.41.
+SLOT_LIMITED_MEAN_SPREAD_PCT = {"paper": 2.67, "dry": 2.15, "wet": 1.36, "snow": 2.41}
+SPREAD_SCATTER_PCT = 0.05
+
+
+@pytest.mark.parametrize("road", ["paper", "dry", "wet", "snow"])
+def test_the_stop_spread_over_the_step_is_no_wider_than_with_slot_by_slot_stepping(fmu_path, road_set, road):
+    spreads = []
+    for factor in (0.999, 0.9995, 1.0, 1.0005, 1.001):
+        stops = [
+            simulate_stop(fmu_path, road_set[road], mode="abs", step_s=h, start_speed=factor * 100 / 3.6).distance_m
+            for h in (0.001, 0.005, 0.01)
+        ]
+        spreads.append(100 * (max(stops) - min(stops)) / stops[0])
+    mean = sum(spreads) / len(spreads)
+    assert mean <= SLOT_LIMITED_MEAN_SPREAD_PCT[road] + SPREAD_SCATTER_PCT, (road, spreads)
