@@ -14,10 +14,18 @@ pub fn bench(fmu: &Path) -> Result {
     run(cargo()
         .args(["bench", "--bench", "physics", "--bench", "c_abi"])
         .env("BRAKE_CONTACT_FMU", fmu))?;
+    run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
     let mut counts = Vec::new();
     for case in ["held", "abs"] {
-        for v in SPEEDS_M_PER_S {
-            counts.push((case, v, callgrind(case, v)?));
+        for n in ELEMENT_COUNTS {
+            for v in SPEEDS_M_PER_S {
+                counts.push(Count {
+                    case,
+                    element_count: n,
+                    speed_m_per_s: v,
+                    instructions: callgrind(case, v, n)?,
+                });
+            }
         }
     }
     let table = table(&counts)?;
@@ -28,19 +36,28 @@ pub fn bench(fmu: &Path) -> Result {
     Ok(())
 }
 
-/// Instructions of 1000 × (advance(1 ms) + report()) (examples/advance_count.rs) under callgrind,
-/// N = 40 at `speed` m/s.
-fn callgrind(case: &str, speed: f64) -> Result<u64> {
-    run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
-    let out = root()
-        .join("target")
-        .join(format!("callgrind.{case}.V{speed}.out"));
+/// One callgrind count: instructions of 1000 × (advance(1 ms) + report()).
+struct Count {
+    case: &'static str,
+    element_count: usize,
+    speed_m_per_s: f64,
+    instructions: u64,
+}
+
+/// Instructions of 1000 × (advance(1 ms) + report()) (examples/advance_count.rs, built) under
+/// callgrind, N elements at `speed` m/s.
+fn callgrind(case: &str, speed: f64, element_count: usize) -> Result<u64> {
+    let out = root().join("target").join(format!(
+        "callgrind.{case}.{}.out",
+        cases::case(speed, element_count)
+    ));
     run(Command::new("valgrind")
         .arg("--tool=callgrind")
         .arg(format!("--callgrind-out-file={}", out.display()))
         .arg(root().join("target/release/examples/advance_count"))
         .arg(case)
-        .arg(speed.to_string()))?;
+        .arg(speed.to_string())
+        .arg(element_count.to_string()))?;
     let text = std::fs::read_to_string(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     text.lines()
         .find_map(|l| l.strip_prefix("summary: "))
@@ -63,8 +80,8 @@ fn median_ns(group: &str, id: &str) -> Result<f64> {
         .ok_or_else(|| format!("{}: no median", path.display()))
 }
 
-/// `counts`: (case, V, instructions) from [`callgrind`].
-fn table(counts: &[(&str, f64, u64)]) -> Result<String> {
+/// `counts`: from [`callgrind`].
+fn table(counts: &[Count]) -> Result<String> {
     let mf_core = median_ns("yardstick", "magic_formula")?;
     let cell = |group: &str, id: &str| -> Result<String> {
         let ns = median_ns(group, id)?;
@@ -101,20 +118,25 @@ fn table(counts: &[(&str, f64, u64)]) -> Result<String> {
         median_ns("abi_get", "one_scalar_cached")?,
         median_ns("abi_get", "all_15_scalars_cached")?,
     );
-    t += "\ncallgrind, 1000 × (advance(1 ms) + outputs), N = 40, millions of instructions:\n\n\
-          | case | 10 m/s | 30 m/s | 60 m/s |\n| --- | --- | --- | --- |\n";
+    t += "\ncallgrind, 1000 × (advance(1 ms) + outputs), millions of instructions (the process's \
+          start, about 0.5 M, included):\n\n\
+          | case, N | 10 m/s | 30 m/s | 60 m/s |\n| --- | --- | --- | --- |\n";
     for case in ["held", "abs"] {
-        let cells: Vec<String> = SPEEDS_M_PER_S
-            .iter()
-            .map(|v| {
-                counts
-                    .iter()
-                    .find(|(c, speed, _)| *c == case && speed == v)
-                    .map_or("?".into(), |(_, _, n)| format!("{:.1} M", *n as f64 / 1e6))
-            })
-            .collect();
-        let name = if case == "held" { "held" } else { "ABS-like" };
-        t += &format!("| {name} | {} |\n", cells.join(" | "));
+        for n in ELEMENT_COUNTS {
+            let cells: Vec<String> = SPEEDS_M_PER_S
+                .iter()
+                .map(|&v| {
+                    counts
+                        .iter()
+                        .find(|c| c.case == case && c.element_count == n && c.speed_m_per_s == v)
+                        .map_or("?".into(), |c| {
+                            format!("{:.1} M", c.instructions as f64 / 1e6)
+                        })
+                })
+                .collect();
+            let name = if case == "held" { "held" } else { "ABS-like" };
+            t += &format!("| {name}, {n} | {} |\n", cells.join(" | "));
+        }
     }
     Ok(t)
 }
