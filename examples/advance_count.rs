@@ -12,8 +12,10 @@ use workload::{AbsLike, HELD_SLIP, STEP_S};
 fn main() {
     let abs = std::env::args().nth(1).as_deref() == Some("abs");
     let arg = |k: usize, default: &str| std::env::args().nth(k).unwrap_or(default.into());
-    let mut p = ModelParams::default();
-    p.element_count = arg(3, "40").parse().expect("N");
+    let mut p = ModelParams {
+        element_count: arg(3, "40").parse().expect("N"),
+        ..ModelParams::default()
+    };
     if abs {
         p.wheel.mode = WheelMode::Integrated;
     }
