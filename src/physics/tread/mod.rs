@@ -367,6 +367,31 @@ impl TreadSummary {
     }
 }
 
+/// The trapezoid over points that fall from the leading edge to the trailing one, with the edges
+/// as end points (x = ±a, where p = 0 and so τ = 0): a point's weight is half the distance
+/// between its neighbours. Points are taken in order, each once its successor is known. As θ
+/// moves, the points move and the sum changes smoothly; an element leaving at −a and one
+/// entering at +a both carry nothing, so the sum does not jump at an exchange.
+#[derive(Debug, Clone, Copy)]
+struct Trapezoid {
+    x_before_m: f64,
+}
+
+impl Trapezoid {
+    fn from_leading_edge(x_m: f64) -> Trapezoid {
+        Trapezoid { x_before_m: x_m }
+    }
+
+    /// The weight of the point at `x_m`, whose successor is at `x_next_m` (the trailing edge
+    /// after the last point) [m].
+    #[inline(always)]
+    fn weight(&mut self, x_m: f64, x_next_m: f64) -> f64 {
+        let weight = 0.5 * (self.x_before_m - x_next_m);
+        self.x_before_m = x_m;
+        weight
+    }
+}
+
 /// The neighbours of a point along the tread (`None`: the edge) and the weight of the upper one:
 /// see [`TreadState::bracket`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -756,11 +781,10 @@ impl TreadState {
         // for_each_weight, its points in the same order), and the last one leaves.
         let shifts = sweep.phase_end >= 1.0;
         let leading_edge = self.nodes_m[0];
-        let trailing_edge = self.nodes_m[n];
+        let mut trapezoid = Trapezoid::from_leading_edge(leading_edge);
         let mut summary = TreadSummary::default();
-        let mut x_end_before = leading_edge;
         if shifts {
-            let weight = 0.5 * (leading_edge - self.moves[0].x_end_m);
+            let weight = trapezoid.weight(leading_edge, self.moves[0].x_end_m);
             let pressure = contact.pressure.at(leading_edge);
             summary.add(0, &TreadElement::default(), kx, pressure, weight);
         }
@@ -768,14 +792,12 @@ impl TreadState {
         // Element j between where j − 1 and j + 1 end; the last one, unless it leaves, before
         // the trailing edge.
         for (j, (element, pair)) in self.elements.iter().zip(self.moves.windows(2)).enumerate() {
-            let (m, x_end_next) = (&pair[0], pair[1].x_end_m);
-            let weight = 0.5 * (x_end_before - x_end_next);
-            summary.add(j + first_index, element, kx, m.pressure_pa, weight);
-            x_end_before = m.x_end_m;
+            let weight = trapezoid.weight(pair[0].x_end_m, pair[1].x_end_m);
+            summary.add(j + first_index, element, kx, pair[0].pressure_pa, weight);
         }
         if !shifts {
             let m = &self.moves[n - 1];
-            let weight = 0.5 * (x_end_before - trailing_edge);
+            let weight = trapezoid.weight(m.x_end_m, self.nodes_m[n]);
             summary.add(n - 1, &self.elements[n - 1], kx, m.pressure_pa, weight);
         }
         self.take_phase(sweep.phase_end);
@@ -819,10 +841,7 @@ impl TreadState {
         }
     }
 
-    /// Trapezoid weights over where the elements are, with the edges as end points (x = ±a,
-    /// where p = 0 and so τ = 0): calls `each(j, x_j, w_j)`. As θ moves, the points move and
-    /// the sum changes smoothly; an element leaving at −a and one entering at +a both carry
-    /// nothing, so the sum does not jump at an exchange.
+    /// The [`Trapezoid`]'s weights over where the elements are: calls `each(j, x_j, w_j)`.
     #[inline]
     pub fn for_each_weight(&self, each: impl FnMut(usize, f64, f64)) {
         Self::weights(&self.nodes_m, self.phase, each);
@@ -833,7 +852,7 @@ impl TreadState {
     fn weights(nodes: &[f64], phase: f64, mut each: impl FnMut(usize, f64, f64)) {
         let n = nodes.len() - 1;
         let trailing_edge = nodes[n];
-        let mut x_before = nodes[0];
+        let mut trapezoid = Trapezoid::from_leading_edge(nodes[0]);
         let mut x_here = Self::position(nodes, 0, phase);
         for j in 0..n {
             let x_after = if j + 1 < n {
@@ -841,8 +860,7 @@ impl TreadState {
             } else {
                 trailing_edge
             };
-            each(j, x_here, 0.5 * (x_before - x_after));
-            x_before = x_here;
+            each(j, x_here, trapezoid.weight(x_here, x_after));
             x_here = x_after;
         }
     }
