@@ -574,20 +574,20 @@ impl TreadState {
         let Some((contact, _)) = self.nodes_for else {
             return;
         };
-        // The summary on the way, in the trapezoid's own pass.
-        let kx = law.stiffness_n_per_m3;
-        let mut summary = TreadSummary::default();
         let elements = &mut self.elements;
-        Self::weights(&self.nodes_m, self.phase, |j, x, w| {
-            let pressure_pa = contact.pressure.at(x);
-            elements[j].bound(pressure_pa, law);
-            summary.add(j, &elements[j], kx, pressure_pa, w);
-        });
+        let summary = Self::bound_placed(
+            &self.nodes_m,
+            self.phase,
+            &contact,
+            elements,
+            law,
+            |_, element| element,
+        );
         self.summary = Some(summary);
     }
 
     /// The elements' states at the new slot positions, interpolated from the old contact, then
-    /// bounded as [`TreadState::bound_to`] bounds them: one pass, which takes the summary too.
+    /// bounded as [`TreadState::bound_to`] bounds them, in the same pass.
     fn remap_and_bound(&mut self, old: &Contact, law: &TreadLaw) {
         let Some((contact, _)) = self.nodes_for else {
             return;
@@ -595,46 +595,64 @@ impl TreadState {
         self.scratch.copy_from_slice(&self.elements);
         let n = self.elements.len();
         let theta = self.phase;
-        let kx = law.stiffness_n_per_m3;
         let fresh = TreadElement::default();
-        let (old_nodes, before, elements) =
-            (&self.nodes_before_m, &self.scratch, &mut self.elements);
-        let mut summary = TreadSummary::default();
+        let (old_nodes, before) = (&self.nodes_before_m, &self.scratch);
         // The old node interval that holds x: new positions fall from the leading edge to the
         // trailing one, so it only moves on.
         let mut k = 0;
-        Self::weights(&self.nodes_m, theta, |j, x, w| {
-            let mut element = if x.abs() >= old.half_length_m {
-                fresh
-            } else {
-                while k + 1 < n && old_nodes[k + 1] >= x {
-                    k += 1;
-                }
-                // Its fractional index on the old contact, by the inverse of `position` (x
-                // linear between nodes); the edges are undeformed (the leading edge) or carry
-                // no stress (the trailing edge, p = 0).
-                let g = k as f64 + (old_nodes[k] - x) / (old_nodes[k] - old_nodes[k + 1]);
-                let Bracket {
-                    lower,
-                    upper,
-                    weight,
-                } = Self::bracket_in(n, theta, g);
-                let old = |k: Option<usize>| k.map_or(fresh, |k| before[k]);
-                let (lower, upper) = (old(lower), old(upper));
-                let nearer = if weight < 0.5 { lower } else { upper };
-                TreadElement {
-                    deformation_m: lower.deformation_m
-                        + weight * (upper.deformation_m - lower.deformation_m),
-                    damping_stress_pa: 0.0,
-                    ..nearer
-                }
-            };
+        let remapped = |x: f64, _: TreadElement| {
+            if x.abs() >= old.half_length_m {
+                return fresh;
+            }
+            while k + 1 < n && old_nodes[k + 1] >= x {
+                k += 1;
+            }
+            // Its fractional index on the old contact, by the inverse of `position` (x linear
+            // between nodes); the edges are undeformed (the leading edge) or carry no stress
+            // (the trailing edge, p = 0).
+            let g = k as f64 + (old_nodes[k] - x) / (old_nodes[k] - old_nodes[k + 1]);
+            let Bracket {
+                lower,
+                upper,
+                weight,
+            } = Self::bracket_in(n, theta, g);
+            let old = |k: Option<usize>| k.map_or(fresh, |k| before[k]);
+            let (lower, upper) = (old(lower), old(upper));
+            let nearer = if weight < 0.5 { lower } else { upper };
+            TreadElement {
+                deformation_m: lower.deformation_m
+                    + weight * (upper.deformation_m - lower.deformation_m),
+                damping_stress_pa: 0.0,
+                ..nearer
+            }
+        };
+        let elements = &mut self.elements;
+        let summary = Self::bound_placed(&self.nodes_m, theta, &contact, elements, law, remapped);
+        self.summary = Some(summary);
+    }
+
+    /// The one pass that bounds the elements on `contact` (its nodes, at this phase): each is
+    /// placed first (`place(x_j, element)` gives it as it is or anew), then bounded by `law` and
+    /// the pressure at x_j, and counted in the summary, in the trapezoid's own order.
+    #[inline(always)]
+    fn bound_placed(
+        nodes: &[f64],
+        phase: f64,
+        contact: &Contact,
+        elements: &mut [TreadElement],
+        law: &TreadLaw,
+        mut place: impl FnMut(f64, TreadElement) -> TreadElement,
+    ) -> TreadSummary {
+        let kx = law.stiffness_n_per_m3;
+        let mut summary = TreadSummary::default();
+        Self::weights(nodes, phase, |j, x, w| {
+            let mut element = place(x, elements[j]);
             let pressure_pa = contact.pressure.at(x);
             element.bound(pressure_pa, law);
             summary.add(j, &element, kx, pressure_pa, w);
             elements[j] = element;
         });
-        self.summary = Some(summary);
+        summary
     }
 
     /// Where a fractional element index f ∈ [0, N] falls between the elements (element j sits at
