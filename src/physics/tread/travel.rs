@@ -22,6 +22,20 @@ pub struct Travel {
     pub omega_rad_per_s: f64,
 }
 
+impl Travel {
+    /// A sweep of `dt` on to `phase_end` at this travel's speed and spin (travels run without
+    /// the low-speed damping).
+    fn sweep(&self, dt: f64, phase_end: f64) -> Sweep {
+        Sweep {
+            dt,
+            phase_end,
+            speed_m_per_s: self.speed_m_per_s,
+            omega_rad_per_s: self.omega_rad_per_s,
+            damping_s: 0.0,
+        }
+    }
+}
+
 /// A sliding tip's sliding speed forgets where it started within a few relaxation times
 /// β·p/Kx of Eq. 19: over a long travel, a tip that slides takes its path's last this many
 /// relaxation times slot by slot, and what comes before in one update (e⁻⁴, 2 % of the error
@@ -76,14 +90,7 @@ impl TreadState {
         let speed = travel.speed_m_per_s;
         if reached < 1.0 {
             // Within the slot: one sweep is the move.
-            let sweep = Sweep {
-                dt: travel.dt,
-                phase_end: reached,
-                speed_m_per_s: speed,
-                omega_rad_per_s: travel.omega_rad_per_s,
-                damping_s: 0.0,
-            };
-            return self.sweep(contact, kinematics, law, sweep);
+            return self.sweep(contact, kinematics, law, travel.sweep(travel.dt, reached));
         }
         self.refresh_nodes(contact, kinematics, law);
         let n = self.elements.len();
@@ -312,14 +319,7 @@ impl TreadState {
         let mut summary = self.summary(law.stiffness_n_per_m3);
         while travel.dt - elapsed >= SHORTEST_MOVE_S {
             let (dt, phase_end) = self.slot_substep(travel.dt - elapsed, travel.slots_per_s);
-            let sweep = Sweep {
-                dt,
-                phase_end,
-                speed_m_per_s: travel.speed_m_per_s,
-                omega_rad_per_s: travel.omega_rad_per_s,
-                damping_s: 0.0,
-            };
-            summary = self.sweep(contact, kinematics, law, sweep);
+            summary = self.sweep(contact, kinematics, law, travel.sweep(dt, phase_end));
             elapsed += dt;
         }
         summary
