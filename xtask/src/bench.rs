@@ -16,16 +16,17 @@ pub fn bench(fmu: &Path) -> Result {
         .env("BRAKE_CONTACT_FMU", fmu))?;
     run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
     let mut counts = Vec::new();
-    for case in ["held", "abs"] {
+    for case in CALLGRIND_CASES {
         for n in ELEMENT_COUNTS {
-            for v in SPEEDS_M_PER_S {
-                counts.push(Count {
-                    case,
-                    element_count: n,
-                    speed_m_per_s: v,
-                    instructions: callgrind(case, v, n)?,
-                });
-            }
+            let per_speed = SPEEDS_M_PER_S
+                .iter()
+                .map(|&v| callgrind(case, v, n))
+                .collect::<Result<Vec<u64>>>()?;
+            counts.push(Count {
+                case,
+                element_count: n,
+                instructions_per_speed: per_speed,
+            });
         }
     }
     let table = table(&counts)?;
@@ -36,12 +37,15 @@ pub fn bench(fmu: &Path) -> Result {
     Ok(())
 }
 
-/// One callgrind count: instructions of 1000 × (advance(1 ms) + report()).
+/// The cases of examples/advance_count.rs.
+const CALLGRIND_CASES: [&str; 2] = ["held", "abs"];
+
+/// One row of callgrind counts: instructions of 1000 × (advance(1 ms) + report()) at each of
+/// SPEEDS_M_PER_S.
 struct Count {
     case: &'static str,
     element_count: usize,
-    speed_m_per_s: f64,
-    instructions: u64,
+    instructions_per_speed: Vec<u64>,
 }
 
 /// Instructions of 1000 × (advance(1 ms) + report()) (examples/advance_count.rs, built) under
@@ -121,22 +125,22 @@ fn table(counts: &[Count]) -> Result<String> {
     t += "\ncallgrind, 1000 × (advance(1 ms) + outputs), millions of instructions (the process's \
           start, about 0.5 M, included):\n\n\
           | case, N | 10 m/s | 30 m/s | 60 m/s |\n| --- | --- | --- | --- |\n";
-    for case in ["held", "abs"] {
-        for n in ELEMENT_COUNTS {
-            let cells: Vec<String> = SPEEDS_M_PER_S
-                .iter()
-                .map(|&v| {
-                    counts
-                        .iter()
-                        .find(|c| c.case == case && c.element_count == n && c.speed_m_per_s == v)
-                        .map_or("?".into(), |c| {
-                            format!("{:.1} M", c.instructions as f64 / 1e6)
-                        })
-                })
-                .collect();
-            let name = if case == "held" { "held" } else { "ABS-like" };
-            t += &format!("| {name}, {n} | {} |\n", cells.join(" | "));
-        }
+    for row in counts {
+        let cells: Vec<String> = row
+            .instructions_per_speed
+            .iter()
+            .map(|&n| format!("{:.1} M", n as f64 / 1e6))
+            .collect();
+        let name = if row.case == "held" {
+            "held"
+        } else {
+            "ABS-like"
+        };
+        t += &format!(
+            "| {name}, {} | {} |\n",
+            row.element_count,
+            cells.join(" | ")
+        );
     }
     Ok(t)
 }
