@@ -209,19 +209,24 @@ impl TreadState {
             };
             // Pieces from..=last hold the path's last SLIDE_MEMORY_RELAXATIONS relaxation times
             // (each piece's relaxation taken at its start's pressure, the higher in the rear).
-            let remembered_from = {
-                let mut relaxations = phase_end * work[j + last].slot_relaxations;
-                let mut k = last;
-                while k > 1 && relaxations < SLIDE_MEMORY_RELAXATIONS {
-                    k -= 1;
-                    relaxations += work[j + k].slot_relaxations;
-                }
-                k
+            // Taken once the tip slides (most stuck ones never do).
+            let mut remembered: Option<usize> = None;
+            let mut remembered_from = || {
+                *remembered.get_or_insert_with(|| {
+                    let mut relaxations = phase_end * work[j + last].slot_relaxations;
+                    let mut k = last;
+                    while k > 1 && relaxations < SLIDE_MEMORY_RELAXATIONS {
+                        k -= 1;
+                        relaxations += work[j + k].slot_relaxations;
+                    }
+                    k
+                })
             };
             let mut element = self.elements[j + entered];
             let mut m = 0;
             while m <= last {
                 if element.is_sliding() {
+                    let remembered_from = remembered_from();
                     // Whether it slides at every node from piece m to piece `remembered_from`:
                     // the bound there (its sliding speed taken as the drag) stays under its
                     // deformation plus the ground's travel.
