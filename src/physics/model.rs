@@ -803,7 +803,16 @@ impl ContactModel {
                     omega_rad_per_s: self.direction * omega,
                     damping_s: p.damping.at(mid.speed_m_per_s),
                 };
-                swept = Some(self.tread.sweep(&contact, p.kinematics, &law, sweep));
+                // Only an integrated wheel reads the summary of a substep; a prescribed one's
+                // outputs read the last, which a ramp's end bounds afresh anyway.
+                let read = p.wheel.mode == WheelMode::Integrated
+                    || (!schedule.is_ramp() && dt - (elapsed + dt_sub) < SHORTEST_MOVE_S);
+                if read {
+                    swept = Some(self.tread.sweep(&contact, p.kinematics, &law, sweep));
+                } else {
+                    self.tread
+                        .sweep_unsummarized(&contact, p.kinematics, &law, sweep);
+                }
             }
             // Only an integrated wheel needs the force inside the step.
             self.wheel_speed_rad_per_s = match (p.wheel.mode, travelled) {

@@ -710,7 +710,7 @@ impl TreadState {
     }
 
     /// Moves every element through one substep, and returns the summary of where they end (kept
-    /// for the outputs): the quadrature in the same pass, as [`TreadState::summary`] takes it.
+    /// for the outputs): the quadrature over the moves, as [`TreadState::summary`] takes it.
     pub fn sweep(
         &mut self,
         contact: &Contact,
@@ -718,12 +718,41 @@ impl TreadState {
         law: &TreadLaw,
         sweep: Sweep,
     ) -> TreadSummary {
+        let kx = law.stiffness_n_per_m3;
+        let moved = self.move_elements(contact, kinematics, law, sweep);
+        let summary = moved.then(|| self.summary_of_moves(contact, kx, sweep.phase_end >= 1.0));
+        self.take_phase(sweep.phase_end);
+        let summary = summary.unwrap_or_else(|| self.fresh_summary(kx));
+        self.summary = Some(summary);
+        summary
+    }
+
+    /// [`TreadState::sweep`] without the summary, for a substep whose summary nobody reads (a
+    /// prescribed wheel's substeps before the last): the outputs take it afresh if asked.
+    pub fn sweep_unsummarized(
+        &mut self,
+        contact: &Contact,
+        kinematics: Kinematics,
+        law: &TreadLaw,
+        sweep: Sweep,
+    ) {
+        self.move_elements(contact, kinematics, law, sweep);
+        self.take_phase(sweep.phase_end);
+        self.summary = None;
+    }
+
+    /// The elements' moves of a sweep, before the slot rule; false for a substep too short to
+    /// move any (see SHORTEST_MOVE_S).
+    fn move_elements(
+        &mut self,
+        contact: &Contact,
+        kinematics: Kinematics,
+        law: &TreadLaw,
+        sweep: Sweep,
+    ) -> bool {
         self.refresh_nodes(contact, kinematics, law);
         if sweep.dt < SHORTEST_MOVE_S {
-            self.take_phase(sweep.phase_end);
-            let summary = self.fresh_summary(law.stiffness_n_per_m3);
-            self.summary = Some(summary);
-            return summary;
+            return false;
         }
         let phase_start = self.phase;
         let moved = sweep.phase_end - phase_start;
@@ -794,10 +823,15 @@ impl TreadState {
                 };
             }
         }
-        // Ending on a node, the elements move up one place and a fresh one enters at the
-        // leading edge: the summary counts them where they will be (the trapezoid of
-        // for_each_weight, its points in the same order), and the last one leaves.
-        let shifts = sweep.phase_end >= 1.0;
+        true
+    }
+
+    /// The summary of where the last moves took the elements, before the slot rule: ending on a
+    /// node (`shifts`), the elements move up one place and a fresh one enters at the leading
+    /// edge: the summary counts them where they will be (the trapezoid of for_each_weight, its
+    /// points in the same order), and the last one leaves.
+    fn summary_of_moves(&self, contact: &Contact, kx: f64, shifts: bool) -> TreadSummary {
+        let n = self.elements.len();
         let leading_edge = self.nodes_m[0];
         let mut trapezoid = Trapezoid::from_leading_edge(leading_edge);
         let mut summary = TreadSummary::default();
@@ -818,8 +852,6 @@ impl TreadState {
             let weight = trapezoid.weight(m.x_end_m, self.nodes_m[n]);
             summary.add(n - 1, &self.elements[n - 1], kx, m.pressure_pa, weight);
         }
-        self.take_phase(sweep.phase_end);
-        self.summary = Some(summary);
         summary
     }
 
