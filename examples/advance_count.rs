@@ -1,8 +1,10 @@
 //! Instruction counts for `valgrind --tool=callgrind` (`cargo xtask bench` runs it):
 //! 1000 × (advance(1 ms) + report()) (a step and the outputs the FMU computes for its first
-//! fmi2GetReal), with held inputs on a prescribed wheel (`held`, the default) or the
-//! benchmarks' ABS-like inputs on an integrated wheel (`abs`), at V [m/s] from the second
-//! argument (30 by default) and N elements from the third (40 by default).
+//! fmi2GetReal), with held inputs on a prescribed wheel (`held`, the default), the benchmarks'
+//! ABS-like inputs on an integrated wheel (`abs`), or a prescribed wheel whose inputs ramp
+//! within each step (`ramp`, as fmi2SetRealInputDerivatives gives them: the slip between 8 and
+//! 12 % and the load ±10 %, each a triangle over 50 ms), at V [m/s] from the second argument
+//! (30 by default) and N elements from the third (40 by default).
 #[path = "../benches/workload/cases.rs"]
 mod workload;
 
@@ -10,7 +12,8 @@ use brake_contact::physics::*;
 use workload::{AbsLike, HELD_SLIP, STEP_S};
 
 fn main() {
-    let abs = std::env::args().nth(1).as_deref() == Some("abs");
+    let case = std::env::args().nth(1).unwrap_or("held".into());
+    let (abs, ramp) = (case == "abs", case == "ramp");
     let arg = |k: usize, default: &str| std::env::args().nth(k).unwrap_or(default.into());
     let mut p = ModelParams {
         element_count: arg(3, "40").parse().expect("N"),
@@ -31,7 +34,27 @@ fn main() {
     let mut m = ContactModel::new(p, &base, Start::Steady).unwrap();
     let mut brake = AbsLike::new();
     let mut report = m.report();
-    for _ in 0..1000 {
+    let mut start = base;
+    for step in 0..1000 {
+        if ramp {
+            // A triangle from −1 to 1 and back over 50 steps, at the step's end.
+            let phase = ((step + 1) % 50) as f64 / 25.0;
+            let triangle = if phase <= 1.0 {
+                2.0 * phase - 1.0
+            } else {
+                3.0 - 2.0 * phase
+            };
+            let end = Inputs {
+                load_n: base.load_n * (1.0 + 0.1 * triangle),
+                wheel_speed_rad_per_s: (1.0 - HELD_SLIP - 0.02 * triangle) * speed
+                    / c.free_rolling_radius_m,
+                ..base
+            };
+            m.advance_ramp(STEP_S, &start, &end).unwrap();
+            start = end;
+            report = m.report();
+            continue;
+        }
         let inputs = if abs {
             let (load_n, brake_torque_nm) = brake.next(report.slip);
             Inputs {

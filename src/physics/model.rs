@@ -87,11 +87,17 @@ impl LowSpeedDamping {
 pub const DEFAULT_ELEMENT_COUNT: usize = 40;
 /// Pressure limit of the limited shape when it is chosen without one [Pa].
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
-/// Longest substep of a ramped input [s]: the ramp needs time resolution. (An integrated wheel
+/// Longest substep of an integrated wheel's ramped inputs, and of a wheel off the ground [s]: the
+/// ramp needs time resolution, the explicit wheel too. (An integrated wheel
 /// with held inputs takes the substep its torsional mode allows: a 0.1 ms cap there cost the
 /// ABS-like step at low speed up to three times the substeps and moved stop distances by
 /// under 0.1 %.)
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
+/// Longest substep of a prescribed wheel's ramped inputs [s]: a ramp's substep takes its inputs
+/// at its middle, and against the ramp in 50 pieces (tests/stepping.rs) 0.25 ms stays as close
+/// as 0.1 ms did (0.51 % of μ·Fz at 1.5 m/s, 0.46 % above) at half the substeps, where 0.5 ms
+/// gave 0.71 % and slot-long substeps 1.2 % at 1.5 m/s.
+pub const MAX_RAMP_SUBSTEP_S: f64 = 2.5e-4;
 /// The longest travel of an integrated wheel [s]: its trapezoid takes Fx linear in time over it.
 pub const MAX_TRAVEL_S: f64 = 1e-3;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
@@ -348,6 +354,26 @@ impl<'a> Schedule<'a> {
                 let now = self.inputs_at(elapsed);
                 let contact = Contact::new(&p.tire, p.pressure, now.load_n, now.inflation_pa)?;
                 Ok((now, contact))
+            }
+        }
+    }
+
+    /// The inputs and their contact for a substep from `elapsed`: held ones, or a ramp's at the
+    /// substep's middle, which makes the substep second order (at its start, a prescribed spin
+    /// and the load lagged by half a substep: 1.4 % of μ·Fz at 40 m/s against the ramp in fine
+    /// pieces). `ramp_substep(inputs, contact)` is the substep the ramp's values at its start
+    /// give, which places that middle.
+    fn for_substep(
+        &self,
+        p: &ModelParams,
+        elapsed: f64,
+        ramp_substep: impl FnOnce(&Inputs, &Contact) -> f64,
+    ) -> Result<(Inputs, Contact), ContactError> {
+        match *self {
+            Schedule::Held { inputs, contact } => Ok((*inputs, contact)),
+            Schedule::Ramp { .. } => {
+                let (start, contact) = self.at(p, elapsed)?;
+                self.at(p, elapsed + 0.5 * ramp_substep(&start, &contact))
             }
         }
     }
@@ -706,20 +732,30 @@ impl ContactModel {
         // end inputs; and the rest of a sum of substeps is rounding (1e-21 s after a slot boundary
         // at 5 µs steps, 60 m/s), which as a substep made sliding tips stick again at random.
         while dt - elapsed >= SHORTEST_MOVE_S {
-            let (inputs, contact) = schedule.at(&p, elapsed)?;
-            let omega = match p.wheel.mode {
+            let remaining = dt - elapsed;
+            let spin = |inputs: &Inputs| match p.wheel.mode {
                 WheelMode::Prescribed => inputs.wheel_speed_rad_per_s,
                 WheelMode::Integrated => self.wheel_speed_rad_per_s,
             };
+            let slots_per_s = |contact: &Contact, omega: f64| {
+                if contact.is_loaded() {
+                    xi_rate(contact, omega.abs()) / self.tread.spacing()
+                } else {
+                    0.0
+                }
+            };
+            let (inputs, contact) = schedule.for_substep(&p, elapsed, |start, contact| {
+                let longest = remaining.min(self.max_substep(contact, true));
+                let (substep, _) = self
+                    .tread
+                    .slot_substep(longest, slots_per_s(contact, spin(start)));
+                substep
+            })?;
+            let omega = spin(&inputs);
+            let slots_per_s = slots_per_s(&contact, omega);
             self.orient(omega);
             report.note(&contact, &mut was_saturated);
-            let remaining = dt - elapsed;
             let max_substep = self.max_substep(&contact, schedule.is_ramp());
-            let slots_per_s = if contact.is_loaded() {
-                xi_rate(&contact, self.direction * omega) / self.tread.spacing()
-            } else {
-                0.0
-            };
             let speed = self.direction * inputs.speed_m_per_s;
             let on_road = p.on_road(&inputs);
             let law = on_road.tread_law();
@@ -795,13 +831,12 @@ impl ContactModel {
                     .tread
                     .slot_substep(remaining.min(max_substep), slots_per_s);
                 substep = dt_sub;
-                let mid = schedule.inputs_at(elapsed + 0.5 * dt_sub);
                 let sweep = Sweep {
                     dt: dt_sub,
                     phase_end,
-                    speed_m_per_s: self.direction * mid.speed_m_per_s,
+                    speed_m_per_s: speed,
                     omega_rad_per_s: self.direction * omega,
-                    damping_s: p.damping.at(mid.speed_m_per_s),
+                    damping_s: p.damping.at(inputs.speed_m_per_s),
                 };
                 // Only an integrated wheel reads the summary of a substep; a prescribed one's
                 // outputs read the last, which a ramp's end bounds afresh anyway.
@@ -937,7 +972,8 @@ impl ContactModel {
     fn max_substep(&self, contact: &Contact, ramped: bool) -> f64 {
         let p = &self.params;
         match (p.wheel.mode, contact.is_loaded()) {
-            (WheelMode::Prescribed, _) if !ramped => f64::INFINITY,
+            (WheelMode::Prescribed, _) if ramped => MAX_RAMP_SUBSTEP_S,
+            (WheelMode::Prescribed, _) => f64::INFINITY,
             (WheelMode::Integrated, true) => {
                 // Wheel inertia on the sticking tread's torsional spring Kx·wc·lc·h².
                 let h = contact.loaded_radius_m;

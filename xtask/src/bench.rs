@@ -16,14 +16,14 @@ pub fn bench(fmu: &Path) -> Result {
         .env("BRAKE_CONTACT_FMU", fmu))?;
     run(cargo().args(["build", "--release", "--example", "advance_count"]))?;
     let mut counts = Vec::new();
-    for case in CALLGRIND_CASES {
+    for (case, name) in CALLGRIND_CASES {
         for n in ELEMENT_COUNTS {
-            let per_speed = SPEEDS_M_PER_S
+            let per_speed = CALLGRIND_SPEEDS_M_PER_S
                 .iter()
                 .map(|&v| callgrind(case, v, n))
                 .collect::<Result<Vec<u64>>>()?;
             counts.push(Count {
-                case,
+                name,
                 element_count: n,
                 instructions_per_speed: per_speed,
             });
@@ -37,13 +37,18 @@ pub fn bench(fmu: &Path) -> Result {
     Ok(())
 }
 
-/// The cases of examples/advance_count.rs.
-const CALLGRIND_CASES: [&str; 2] = ["held", "abs"];
+/// The cases of examples/advance_count.rs: its argument, and the table's name.
+const CALLGRIND_CASES: [(&str, &str); 3] =
+    [("held", "held"), ("abs", "ABS-like"), ("ramp", "ramped")];
+
+/// The benchmark speeds, and 2 m/s, where the low-speed damping steps the tread slot by slot.
+const CALLGRIND_SPEEDS_M_PER_S: [f64; 4] =
+    [2.0, SPEEDS_M_PER_S[0], SPEEDS_M_PER_S[1], SPEEDS_M_PER_S[2]];
 
 /// One row of callgrind counts: instructions of 1000 × (advance(1 ms) + report()) at each of
-/// SPEEDS_M_PER_S.
+/// CALLGRIND_SPEEDS_M_PER_S.
 struct Count {
-    case: &'static str,
+    name: &'static str,
     element_count: usize,
     instructions_per_speed: Vec<u64>,
 }
@@ -123,21 +128,23 @@ fn table(counts: &[Count]) -> Result<String> {
         median_ns("abi_get", "all_15_scalars_cached")?,
     );
     t += "\ncallgrind, 1000 × (advance(1 ms) + outputs), millions of instructions (the process's \
-          start, about 0.5 M, included):\n\n\
-          | case, N | 10 m/s | 30 m/s | 60 m/s |\n| --- | --- | --- | --- |\n";
+          start, about 0.5 M, included):\n\n| case, N |";
+    for v in CALLGRIND_SPEEDS_M_PER_S {
+        t += &format!(" {v} m/s |");
+    }
+    t += &format!(
+        "\n|{}\n",
+        " --- |".repeat(CALLGRIND_SPEEDS_M_PER_S.len() + 1)
+    );
     for row in counts {
         let cells: Vec<String> = row
             .instructions_per_speed
             .iter()
             .map(|&n| format!("{:.1} M", n as f64 / 1e6))
             .collect();
-        let name = if row.case == "held" {
-            "held"
-        } else {
-            "ABS-like"
-        };
         t += &format!(
-            "| {name}, {} | {} |\n",
+            "| {}, {} | {} |\n",
+            row.name,
             row.element_count,
             cells.join(" | ")
         );
