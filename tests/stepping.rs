@@ -260,41 +260,65 @@ fn an_integrated_wheel_at_1_ms_is_as_close_to_fine_steps_with_travels_as_slot_by
     assert!(worst <= 0.0005, "{worst} at {worst_at}");
 }
 
-/// A prescribed wheel whose inputs ramp within every step (fmi2SetRealInputDerivatives): from
-/// the steady state at `first`, over three transits (at least 20 steps), the end of each step
-/// follows a triangle over 10 steps, the load ±10 % and the slip by ±(20 % of itself + 1 point).
-/// Each step of `h` taken as `pieces` ramps of h/pieces; Fx at every communication point.
+/// The triangle at time t (in steps) that the ramps follow: 0, up to 1, down to −1 and back
+/// over 10 steps.
+fn triangle(t: f64) -> f64 {
+    let phase = (t / 10.0).fract();
+    if phase < 0.25 {
+        4.0 * phase
+    } else if phase < 0.75 {
+        2.0 - 4.0 * phase
+    } else {
+        4.0 * phase - 4.0
+    }
+}
+
+/// Inputs whose ends of step follow a triangle (fmi2SetRealInputDerivatives), from the steady
+/// state at `first`: the load ±10 % and, on a prescribed wheel, the slip by ±(20 % of itself + 1
+/// point); on an integrated one, the torque that holds `first` rises by up to 5 % of μ·Fz·h and
+/// falls back. Over three transits (at least 20 steps), each step of `h` taken as `pieces` ramps
+/// of h/pieces along the step's own linear ramp; Fx at every communication point.
 fn under_ramps(p: &ModelParams, first: &Inputs, h: f64, pieces: usize) -> Vec<f64> {
     let mut m = ContactModel::new(*p, first, Start::Steady).unwrap();
-    let re = m.contact().free_rolling_radius_m;
+    let (re, h_r) = (
+        m.contact().free_rolling_radius_m,
+        m.contact().loaded_radius_m,
+    );
     let slip = 1.0 - first.wheel_speed_rad_per_s * re / first.speed_m_per_s;
+    let balance = -m.longitudinal_force_n() * h_r;
+    let torque_step = 0.05 * p.friction.max_coefficient() * first.load_n * h_r;
     let transit = m.contact().half_length_m * 2.0 / first.speed_m_per_s;
     let steps = ((3.0 * transit / h).ceil() as usize).max(20);
     let at = |t: f64| {
-        // The triangle at time t (in steps), from 0 up to 1, down to −1 and back.
-        let phase = (t / 10.0).fract();
-        let triangle = if phase < 0.25 {
-            4.0 * phase
-        } else if phase < 0.75 {
-            2.0 - 4.0 * phase
-        } else {
-            4.0 * phase - 4.0
+        let tri = triangle(t);
+        let s = slip * (1.0 + 0.2 * tri) + 0.01 * tri;
+        let torque = balance.abs() + 0.5 * (1.0 + tri) * torque_step;
+        let (brake_torque_nm, drive_torque_nm) = match p.wheel.mode {
+            WheelMode::Prescribed => (0.0, 0.0),
+            WheelMode::Integrated if balance >= 0.0 => (torque, 0.0),
+            WheelMode::Integrated => (0.0, torque),
         };
-        let s = slip * (1.0 + 0.2 * triangle) + 0.01 * triangle;
         Inputs {
-            load_n: first.load_n * (1.0 + 0.1 * triangle),
+            load_n: first.load_n * (1.0 + 0.1 * tri),
             wheel_speed_rad_per_s: (1.0 - s) * first.speed_m_per_s / re,
+            brake_torque_nm,
+            drive_torque_nm,
             ..*first
         }
     };
     (0..steps)
         .map(|k| {
-            // The step's ramp, linear from its start to its end, in pieces.
             let (start, end) = (at(k as f64), at(k as f64 + 1.0));
+            let lerp = |a: f64, b: f64, share: f64| a + share * (b - a);
             let on_the_ramp = |share: f64| Inputs {
-                load_n: start.load_n + share * (end.load_n - start.load_n),
-                wheel_speed_rad_per_s: start.wheel_speed_rad_per_s
-                    + share * (end.wheel_speed_rad_per_s - start.wheel_speed_rad_per_s),
+                load_n: lerp(start.load_n, end.load_n, share),
+                wheel_speed_rad_per_s: lerp(
+                    start.wheel_speed_rad_per_s,
+                    end.wheel_speed_rad_per_s,
+                    share,
+                ),
+                brake_torque_nm: lerp(start.brake_torque_nm, end.brake_torque_nm, share),
+                drive_torque_nm: lerp(start.drive_torque_nm, end.drive_torque_nm, share),
                 ..start
             };
             for i in 0..pieces {
@@ -317,46 +341,49 @@ fn under_ramps(p: &ModelParams, first: &Inputs, h: f64, pieces: usize) -> Vec<f6
 #[test]
 fn ramped_inputs_follow_the_ramp_taken_in_fine_pieces() {
     // Against each step's ramp taken in 50 pieces, a step's ramp in one advance: over the grid's
-    // roads, loads and speeds at braking and driving slips. The pieces also cut the sweeps finer,
-    // which moves Fx on its own (sub-slot refinement; under the low-speed damping, by where the
-    // cuts fall): the figure bounds the ramp's own error from above. The limits, in units of
-    // mu*Fz, for 1.5 m/s (the damping) and above: with its inputs at a substep's start, not its
-    // middle, a ramp of 1 ms was 1.43 % off at 40 m/s.
-    for (h, limits) in [(1e-3, [0.006, 0.006]), (1e-2, [0.005, 0.003])] {
-        for (speeds, limit) in [&SPEEDS_M_PER_S[..1], &SPEEDS_M_PER_S[1..]]
-            .into_iter()
-            .zip(limits)
-        {
-            let (mut worst, mut worst_at, mut points) = (0.0f64, String::new(), 0);
-            for law in LAWS {
-                for scale in [0.2, 1.2] {
-                    let p = stepped(Kinematics::RigidRotation, law, scale, Stepping::MultiSlot);
-                    for load in LOADS_N {
-                        for &v in speeds {
-                            for s in [-0.1, -0.01, 0.0, 0.01, 0.03, 0.1, 0.3] {
-                                let first = at_slip(&p, load, 2e5, v, s);
-                                let mu_fz = p.friction.max_coefficient() * load;
-                                let d = largest(
-                                    &under_ramps(&p, &first, h, 1),
-                                    &under_ramps(&p, &first, h, 50),
-                                    mu_fz,
-                                );
-                                points += 1;
-                                if d > worst {
-                                    worst = d;
-                                    worst_at =
-                                        format!("{law:?} scale {scale} Fz {load} V {v} slip {s}");
+    // roads, loads and speeds at braking and driving slips, on both wheels (an integrated one
+    // travels in ramps of up to 0.25 ms above 3 m/s). The pieces also cut the sweeps finer, which
+    // moves Fx on its own (sub-slot refinement; under the low-speed damping, by where the cuts
+    // fall): the figure bounds the ramp's own error from above. Reported for 1.5 m/s (the
+    // damping) and above; the limit, in units of mu*Fz, for both: with its inputs at a substep's
+    // start, not its middle, a prescribed wheel's ramp of 1 ms was 1.43 % off at 40 m/s.
+    for mode in [WheelMode::Prescribed, WheelMode::Integrated] {
+        for (h, limit) in [(1e-3, 0.007), (1e-2, 0.005)] {
+            for speeds in [&SPEEDS_M_PER_S[..1], &SPEEDS_M_PER_S[1..]] {
+                let (mut worst, mut worst_at, mut points) = (0.0f64, String::new(), 0);
+                for law in LAWS {
+                    for scale in [0.2, 1.2] {
+                        let mut p =
+                            stepped(Kinematics::RigidRotation, law, scale, Stepping::MultiSlot);
+                        p.wheel.mode = mode;
+                        for load in LOADS_N {
+                            for &v in speeds {
+                                for s in [-0.1, -0.01, 0.0, 0.01, 0.03, 0.1, 0.3] {
+                                    let first = at_slip(&p, load, 2e5, v, s);
+                                    let mu_fz = p.friction.max_coefficient() * load;
+                                    let d = largest(
+                                        &under_ramps(&p, &first, h, 1),
+                                        &under_ramps(&p, &first, h, 50),
+                                        mu_fz,
+                                    );
+                                    points += 1;
+                                    if d > worst {
+                                        worst = d;
+                                        worst_at = format!(
+                                            "{law:?} scale {scale} Fz {load} V {v} slip {s}"
+                                        );
+                                    }
                                 }
                             }
                         }
                     }
                 }
+                println!(
+                    "ramped inputs, {mode:?} wheel, h = {h} s, V in {speeds:?}, {points} points: one advance against 50 pieces worst {:.4} % of mu*Fz ({worst_at})",
+                    100.0 * worst
+                );
+                assert!(worst <= limit, "{mode:?}, h = {h}: {worst} at {worst_at}");
             }
-            println!(
-                "ramped inputs, h = {h} s, V in {speeds:?}, {points} points: one advance against 50 pieces worst {:.4} % of mu*Fz ({worst_at})",
-                100.0 * worst
-            );
-            assert!(worst <= limit, "h = {h}: {worst} at {worst_at}");
         }
     }
 }

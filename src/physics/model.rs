@@ -93,10 +93,12 @@ pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
 /// ABS-like step at low speed up to three times the substeps and moved stop distances by
 /// under 0.1 %.)
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
-/// Longest substep of a prescribed wheel's ramped inputs [s]: a ramp's substep takes its inputs
-/// at its middle, and against the ramp in 50 pieces (tests/stepping.rs) 0.25 ms stays as close
-/// as 0.1 ms did (0.51 % of μ·Fz at 1.5 m/s, 0.46 % above) at half the substeps, where 0.5 ms
-/// gave 0.71 % and slot-long substeps 1.2 % at 1.5 m/s.
+/// Longest substep of a prescribed wheel's ramped inputs, and longest travel of an integrated
+/// one's [s]: a ramp's substep takes its inputs at its middle, and against the ramp in 50 pieces
+/// (tests/stepping.rs) 0.25 ms stays as close as 0.1 ms did on a prescribed wheel (0.51 % of μ·Fz
+/// at 1.5 m/s, 0.46 % above) at half the substeps, where 0.5 ms gave 0.71 % and slot-long
+/// substeps 1.2 % at 1.5 m/s. An integrated wheel's travels of 0.25 ms: 0.51 % above 3 m/s,
+/// against 0.40 % slot by slot with its explicit wheel at twice the cost.
 pub const MAX_RAMP_SUBSTEP_S: f64 = 2.5e-4;
 /// The longest travel of an integrated wheel [s]: its trapezoid takes Fx linear in time over it.
 pub const MAX_TRAVEL_S: f64 = 1e-3;
@@ -375,6 +377,15 @@ impl<'a> Schedule<'a> {
                 let (start, contact) = self.at(p, elapsed)?;
                 self.at(p, elapsed + 0.5 * ramp_substep(&start, &contact))
             }
+        }
+    }
+
+    /// The longest travel of an integrated wheel: MAX_TRAVEL_S, and MAX_RAMP_SUBSTEP_S within a
+    /// ramp, whose inputs at the travel's middle then resolve it.
+    fn longest_travel(&self) -> f64 {
+        match self {
+            Schedule::Held { .. } => MAX_TRAVEL_S,
+            Schedule::Ramp { .. } => MAX_RAMP_SUBSTEP_S,
         }
     }
 
@@ -744,7 +755,18 @@ impl ContactModel {
                     0.0
                 }
             };
+            // An integrated wheel travels (see `travel`) where its tread may: not under the
+            // low-speed damping, whose rate depends on where the substeps cut the slots.
+            let travels = |speed_m_per_s: f64| {
+                p.stepping != Stepping::SlotLimited
+                    && p.wheel.mode == WheelMode::Integrated
+                    && p.damping.at(speed_m_per_s) == 0.0
+            };
+            let longest_travel = remaining.min(schedule.longest_travel());
             let (inputs, contact) = schedule.for_substep(&p, elapsed, |start, contact| {
+                if travels(start.speed_m_per_s) && contact.is_loaded() {
+                    return longest_travel;
+                }
                 let longest = remaining.min(self.max_substep(contact, true));
                 let (substep, _) = self
                     .tread
@@ -807,11 +829,8 @@ impl ContactModel {
                     },
                     slots_per_s,
                 );
-            } else if let Some((travel_s, spin)) = (p.stepping != Stepping::SlotLimited
-                && p.wheel.mode == WheelMode::Integrated
-                && !schedule.is_ramp()
-                && p.damping.at(inputs.speed_m_per_s) == 0.0)
-                .then(|| self.travel(&contact, &inputs, &law, remaining.min(MAX_TRAVEL_S)))
+            } else if let Some((travel_s, spin)) = travels(inputs.speed_m_per_s)
+                .then(|| self.travel(&contact, &inputs, &law, longest_travel))
                 .flatten()
             {
                 substep = travel_s;
@@ -891,7 +910,8 @@ impl ContactModel {
         Ok(report)
     }
 
-    /// One travel of an integrated wheel under held inputs, of `dt` or less: the tread moves at
+    /// One travel of an integrated wheel under inputs held over it (a ramp's at the travel's
+    /// middle), of `dt` or less: the tread moves at
     /// the mean spin the wheel's trapezoid predicts, J·Δω = dt·(−h·(Fx0 + Fx1)/2 + Td − Tb), with
     /// Fx1's dependence on that mean implicit: the sticking tread's deformation falls by h·δω·dt
     /// (its torsional stiffness), which makes the torsional mode stable at any travel. Returns

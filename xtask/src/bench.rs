@@ -38,8 +38,12 @@ pub fn bench(fmu: &Path) -> Result {
 }
 
 /// The cases of examples/advance_count.rs: its argument, and the table's name.
-const CALLGRIND_CASES: [(&str, &str); 3] =
-    [("held", "held"), ("abs", "ABS-like"), ("ramp", "ramped")];
+const CALLGRIND_CASES: [(&str, &str); 4] = [
+    ("held", "held"),
+    ("abs", "ABS-like"),
+    ("ramp", "ramped"),
+    ("abs-ramp", "ABS-like ramped"),
+];
 
 /// The benchmark speeds, and 2 m/s, where the low-speed damping steps the tread slot by slot.
 const CALLGRIND_SPEEDS_M_PER_S: [f64; 4] =
