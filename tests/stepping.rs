@@ -387,3 +387,76 @@ fn ramped_inputs_follow_the_ramp_taken_in_fine_pieces() {
         }
     }
 }
+
+/// An integrated wheel whose brake torque ramps into lock and out again: from free rolling at
+/// `v`, the brake torque ramps over 10 steps to one that locks the wheel, holds for 30 and ramps
+/// back to zero over 10; Fx and the spin at every communication point over 60 steps, each step taken as
+/// `pieces` ramps.
+fn braked_into_lock(p: &ModelParams, v: f64, h: f64, pieces: usize) -> Vec<(f64, f64)> {
+    let first = at_slip(p, 3000.0, 2e5, v, 0.0);
+    let mut m = ContactModel::new(*p, &first, Start::Steady).unwrap();
+    // Enough to stop the wheel before the ramp up ends.
+    let lock = p.friction.max_coefficient() * first.load_n * m.contact().loaded_radius_m;
+    let peak = lock + p.wheel.inertia_kg_m2 * first.wheel_speed_rad_per_s / 0.003;
+    let torque = |k: usize| {
+        let up = (k as f64 / 10.0).min(1.0);
+        let down = ((50 - k.min(50)) as f64 / 10.0).min(1.0);
+        peak * up.min(down)
+    };
+    let with = |t: f64| Inputs {
+        brake_torque_nm: t,
+        ..first
+    };
+    (0..60)
+        .map(|k| {
+            let (a, b) = (torque(k), torque(k + 1));
+            for i in 0..pieces {
+                let share = |i: usize| i as f64 / pieces as f64;
+                let from = with(a + share(i) * (b - a));
+                let to = with(if i + 1 == pieces {
+                    b
+                } else {
+                    a + share(i + 1) * (b - a)
+                });
+                m.advance_ramp(h / pieces as f64, &from, &to).unwrap();
+            }
+            let (fx, spin) = (m.longitudinal_force_n(), m.wheel_speed_rad_per_s());
+            assert!(fx.is_finite() && spin.is_finite());
+            (fx, spin)
+        })
+        .collect()
+}
+
+#[test]
+fn an_integrated_wheel_ramped_into_lock_follows_the_ramp_in_fine_pieces() {
+    // Up to lock the wheel travels, from lock on (where a travel declines) it steps slot by slot;
+    // the torque ramps within the steps. With the inputs at a substep's start (0.1 ms substeps
+    // slot by slot, before travels in ramps) this was 5.9 % of mu*Fz and 0.91 % of the spin off.
+    let (mut worst_fx, mut worst_spin) = (0.0f64, 0.0f64);
+    for law in LAWS {
+        for scale in [0.2, 1.2] {
+            let mut p = stepped(Kinematics::RigidRotation, law, scale, Stepping::MultiSlot);
+            p.wheel.mode = WheelMode::Integrated;
+            for v in [10.0, 40.0] {
+                let one = braked_into_lock(&p, v, 1e-3, 1);
+                let fine = braked_into_lock(&p, v, 1e-3, 50);
+                let mu_fz = p.friction.max_coefficient() * 3000.0;
+                let free = fine[0].1;
+                assert!(one.iter().any(|&(_, spin)| spin == 0.0), "the wheel locks");
+                for ((fa, sa), (fb, sb)) in one.iter().zip(&fine) {
+                    worst_fx = worst_fx.max((fa - fb).abs() / mu_fz);
+                    worst_spin = worst_spin.max((sa - sb).abs() / free);
+                }
+            }
+        }
+    }
+    println!(
+        "integrated wheel ramped into lock and out, 1 ms against 50 pieces: worst {:.3} % of mu*Fz, spin {:.3} % of free rolling",
+        100.0 * worst_fx,
+        100.0 * worst_spin
+    );
+    assert!(
+        worst_fx <= 0.01 && worst_spin <= 0.001,
+        "{worst_fx} {worst_spin}"
+    );
+}
