@@ -273,6 +273,30 @@ fn triangle(t: f64) -> f64 {
     }
 }
 
+/// One communication step of `h` whose inputs ramp from `start` to `end`, taken as `pieces`
+/// advances along that ramp (the load, the spin and the torques linear in time).
+fn advance_in_pieces(m: &mut ContactModel, h: f64, pieces: usize, start: &Inputs, end: &Inputs) {
+    let on_the_ramp = |i: usize| {
+        let share = i as f64 / pieces as f64;
+        let lerp = |a: f64, b: f64| a + share * (b - a);
+        match i {
+            0 => *start,
+            i if i == pieces => *end,
+            _ => Inputs {
+                load_n: lerp(start.load_n, end.load_n),
+                wheel_speed_rad_per_s: lerp(start.wheel_speed_rad_per_s, end.wheel_speed_rad_per_s),
+                brake_torque_nm: lerp(start.brake_torque_nm, end.brake_torque_nm),
+                drive_torque_nm: lerp(start.drive_torque_nm, end.drive_torque_nm),
+                ..*start
+            },
+        }
+    };
+    for i in 0..pieces {
+        m.advance_ramp(h / pieces as f64, &on_the_ramp(i), &on_the_ramp(i + 1))
+            .unwrap();
+    }
+}
+
 /// Inputs whose ends of step follow a triangle (fmi2SetRealInputDerivatives), from the steady
 /// state at `first`: the load ±10 % and, on a prescribed wheel, the slip by ±(20 % of itself + 1
 /// point); on an integrated one, the torque that holds `first` rises by up to 5 % of μ·Fz·h and
@@ -308,29 +332,7 @@ fn under_ramps(p: &ModelParams, first: &Inputs, h: f64, pieces: usize) -> Vec<f6
     };
     (0..steps)
         .map(|k| {
-            let (start, end) = (at(k as f64), at(k as f64 + 1.0));
-            let lerp = |a: f64, b: f64, share: f64| a + share * (b - a);
-            let on_the_ramp = |share: f64| Inputs {
-                load_n: lerp(start.load_n, end.load_n, share),
-                wheel_speed_rad_per_s: lerp(
-                    start.wheel_speed_rad_per_s,
-                    end.wheel_speed_rad_per_s,
-                    share,
-                ),
-                brake_torque_nm: lerp(start.brake_torque_nm, end.brake_torque_nm, share),
-                drive_torque_nm: lerp(start.drive_torque_nm, end.drive_torque_nm, share),
-                ..start
-            };
-            for i in 0..pieces {
-                let (from, to) = (i as f64 / pieces as f64, (i + 1) as f64 / pieces as f64);
-                let to = if i + 1 == pieces {
-                    end
-                } else {
-                    on_the_ramp(to)
-                };
-                let from = if i == 0 { start } else { on_the_ramp(from) };
-                m.advance_ramp(h / pieces as f64, &from, &to).unwrap();
-            }
+            advance_in_pieces(&mut m, h, pieces, &at(k as f64), &at(k as f64 + 1.0));
             let fx = m.longitudinal_force_n();
             assert!(fx.is_finite());
             fx
@@ -409,17 +411,7 @@ fn braked_into_lock(p: &ModelParams, v: f64, h: f64, pieces: usize) -> Vec<(f64,
     };
     (0..60)
         .map(|k| {
-            let (a, b) = (torque(k), torque(k + 1));
-            for i in 0..pieces {
-                let share = |i: usize| i as f64 / pieces as f64;
-                let from = with(a + share(i) * (b - a));
-                let to = with(if i + 1 == pieces {
-                    b
-                } else {
-                    a + share(i + 1) * (b - a)
-                });
-                m.advance_ramp(h / pieces as f64, &from, &to).unwrap();
-            }
+            advance_in_pieces(&mut m, h, pieces, &with(torque(k)), &with(torque(k + 1)));
             let (fx, spin) = (m.longitudinal_force_n(), m.wheel_speed_rad_per_s());
             assert!(fx.is_finite() && spin.is_finite());
             (fx, spin)
