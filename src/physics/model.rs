@@ -87,18 +87,17 @@ impl LowSpeedDamping {
 pub const DEFAULT_ELEMENT_COUNT: usize = 40;
 /// Pressure limit of the limited shape when it is chosen without one [Pa].
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
-/// Longest substep of an integrated wheel's ramped inputs, and of a wheel off the ground [s]: the
-/// ramp needs time resolution, the explicit wheel too. (An integrated wheel
-/// with held inputs takes the substep its torsional mode allows: a 0.1 ms cap there cost the
-/// ABS-like step at low speed up to three times the substeps and moved stop distances by
-/// under 0.1 %.)
+/// Longest substep of an integrated wheel off the ground [s]. (On the ground, with held inputs it
+/// takes the substep its torsional mode allows: a 0.1 ms cap there cost the ABS-like step at low
+/// speed up to three times the substeps and moved stop distances by under 0.1 %.)
 pub const MAX_SUBSTEP_S: f64 = 1e-4;
-/// Longest substep of a prescribed wheel's ramped inputs, and longest travel of an integrated
-/// one's [s]: a ramp's substep takes its inputs at its middle, and against the ramp in 50 pieces
+/// Longest substep of ramped inputs, and longest travel of an integrated wheel within a ramp [s]:
+/// a ramp's substep takes its inputs at its middle, and against the ramp in 50 pieces
 /// (tests/stepping.rs) 0.25 ms stays as close as 0.1 ms did on a prescribed wheel (0.51 % of μ·Fz
 /// at 1.5 m/s, 0.46 % above) at half the substeps, where 0.5 ms gave 0.71 % and slot-long
-/// substeps 1.2 % at 1.5 m/s. An integrated wheel's travels of 0.25 ms: 0.51 % above 3 m/s,
-/// against 0.40 % slot by slot with its explicit wheel at twice the cost.
+/// substeps 1.2 % at 1.5 m/s. An integrated wheel: travels of 0.25 ms 0.51 % above 3 m/s, against
+/// 0.40 % slot by slot with its explicit wheel at twice the cost; slot by slot under the
+/// low-speed damping 0.68 % at 1.5 m/s (0.1 ms substeps: 0.69 %, twice the cost).
 pub const MAX_RAMP_SUBSTEP_S: f64 = 2.5e-4;
 /// The longest travel of an integrated wheel [s]: its trapezoid takes Fx linear in time over it.
 pub const MAX_TRAVEL_S: f64 = 1e-3;
@@ -1006,7 +1005,7 @@ impl ContactModel {
                 let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
                 let stable = 1.0 / (SUBSTEPS_PER_RADIAN * natural);
                 if ramped {
-                    MAX_SUBSTEP_S.min(stable)
+                    MAX_RAMP_SUBSTEP_S.min(stable)
                 } else {
                     stable
                 }
