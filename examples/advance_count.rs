@@ -15,7 +15,7 @@ mod workload;
 use brake_contact::physics::*;
 use workload::{AbsLike, HELD_SLIP, STEP_S};
 
-#[derive(Clone, Copy, PartialEq)]
+#[derive(Clone, Copy)]
 enum Case {
     Held,
     Abs,

@@ -379,11 +379,11 @@ impl<'a> Schedule<'a> {
         }
     }
 
-    /// The longest travel of an integrated wheel: MAX_TRAVEL_S, and MAX_RAMP_SUBSTEP_S within a
-    /// ramp, whose inputs at the travel's middle then resolve it.
-    fn longest_travel(&self) -> f64 {
+    /// The longest substep or travel the inputs allow: a ramp's, MAX_RAMP_SUBSTEP_S, so that its
+    /// inputs at each substep's middle resolve it; held ones set none [s].
+    fn resolution(&self) -> f64 {
         match self {
-            Schedule::Held { .. } => MAX_TRAVEL_S,
+            Schedule::Held { .. } => f64::INFINITY,
             Schedule::Ramp { .. } => MAX_RAMP_SUBSTEP_S,
         }
     }
@@ -761,12 +761,14 @@ impl ContactModel {
                     && p.wheel.mode == WheelMode::Integrated
                     && p.damping.at(speed_m_per_s) == 0.0
             };
-            let longest_travel = remaining.min(schedule.longest_travel());
+            let longest_travel = remaining.min(MAX_TRAVEL_S).min(schedule.resolution());
             let (inputs, contact) = schedule.for_substep(&p, elapsed, |start, contact| {
                 if travels(start.speed_m_per_s) && contact.is_loaded() {
                     return longest_travel;
                 }
-                let longest = remaining.min(self.max_substep(contact, true));
+                let longest = remaining
+                    .min(self.max_substep(contact))
+                    .min(schedule.resolution());
                 let (substep, _) = self
                     .tread
                     .slot_substep(longest, slots_per_s(contact, spin(start)));
@@ -776,7 +778,7 @@ impl ContactModel {
             let slots_per_s = slots_per_s(&contact, omega);
             self.orient(omega);
             report.note(&contact, &mut was_saturated);
-            let max_substep = self.max_substep(&contact, schedule.is_ramp());
+            let max_substep = self.max_substep(&contact).min(schedule.resolution());
             let speed = self.direction * inputs.speed_m_per_s;
             let on_road = p.on_road(&inputs);
             let law = on_road.tread_law();
@@ -985,13 +987,12 @@ impl ContactModel {
         }
     }
 
-    /// The longest substep: element moves are limited to one slot anyway; inputs that ramp
-    /// need time resolution, and an integrated wheel's torsional mode on the sticking tread
-    /// needs SUBSTEPS_PER_RADIAN substeps per radian to stay stable.
-    fn max_substep(&self, contact: &Contact, ramped: bool) -> f64 {
+    /// The longest substep the wheel allows (element moves are limited to one slot anyway, and a
+    /// ramp sets its own, [`Schedule::resolution`]): an integrated wheel's torsional mode on the
+    /// sticking tread needs SUBSTEPS_PER_RADIAN substeps per radian to stay stable.
+    fn max_substep(&self, contact: &Contact) -> f64 {
         let p = &self.params;
         match (p.wheel.mode, contact.is_loaded()) {
-            (WheelMode::Prescribed, _) if ramped => MAX_RAMP_SUBSTEP_S,
             (WheelMode::Prescribed, _) => f64::INFINITY,
             (WheelMode::Integrated, true) => {
                 // Wheel inertia on the sticking tread's torsional spring Kx·wc·lc·h².
@@ -1003,12 +1004,7 @@ impl ContactModel {
                     * h
                     * h;
                 let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
-                let stable = 1.0 / (SUBSTEPS_PER_RADIAN * natural);
-                if ramped {
-                    MAX_RAMP_SUBSTEP_S.min(stable)
-                } else {
-                    stable
-                }
+                1.0 / (SUBSTEPS_PER_RADIAN * natural)
             }
             _ => MAX_SUBSTEP_S,
         }
