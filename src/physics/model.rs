@@ -48,6 +48,25 @@ pub enum Stepping {
     SlotLimitedTread,
 }
 
+/// How a travel moves the tread: see [`Stepping`].
+#[derive(Debug, Clone, Copy)]
+enum TravelTread {
+    InOneUpdate,
+    SlotBySlot,
+}
+
+impl Stepping {
+    /// How an integrated wheel's travels move the tread under this stepping; `None`: it does
+    /// not travel.
+    fn travel_tread(self) -> Option<TravelTread> {
+        match self {
+            Stepping::MultiSlot => Some(TravelTread::InOneUpdate),
+            Stepping::SlotLimited => None,
+            Stepping::SlotLimitedTread => Some(TravelTread::SlotBySlot),
+        }
+    }
+}
+
 /// A damping of the tread's deformation rate at a fixed place in the contact, faded out above
 /// `fade_speed`: the paper's model has none, and without it the wheel-on-tread torsional mode
 /// is undamped at walking speeds (see the README). It vanishes in the steady state, so the
@@ -757,13 +776,13 @@ impl ContactModel {
             // An integrated wheel travels (see `travel`) where its tread may: not under the
             // low-speed damping, whose rate depends on where the substeps cut the slots.
             let travels = |speed_m_per_s: f64| {
-                p.stepping != Stepping::SlotLimited
-                    && p.wheel.mode == WheelMode::Integrated
-                    && p.damping.at(speed_m_per_s) == 0.0
+                p.stepping.travel_tread().filter(|_| {
+                    p.wheel.mode == WheelMode::Integrated && p.damping.at(speed_m_per_s) == 0.0
+                })
             };
             let longest_travel = remaining.min(MAX_TRAVEL_S).min(schedule.resolution());
             let (inputs, contact) = schedule.for_substep(&p, elapsed, |start, contact| {
-                if travels(start.speed_m_per_s) && contact.is_loaded() {
+                if travels(start.speed_m_per_s).is_some() && contact.is_loaded() {
                     return longest_travel;
                 }
                 let longest = remaining
@@ -831,8 +850,7 @@ impl ContactModel {
                     slots_per_s,
                 );
             } else if let Some((travel_s, spin)) = travels(inputs.speed_m_per_s)
-                .then(|| self.travel(&contact, &inputs, &law, longest_travel))
-                .flatten()
+                .and_then(|tread| self.travel(&contact, &inputs, &law, longest_travel, tread))
             {
                 substep = travel_s;
                 travelled = Some(spin);
@@ -924,6 +942,7 @@ impl ContactModel {
         inputs: &Inputs,
         law: &TreadLaw,
         dt: f64,
+        tread: TravelTread,
     ) -> Option<(f64, f64)> {
         let h = contact.loaded_radius_m;
         let kx = law.stiffness_n_per_m3;
@@ -964,11 +983,9 @@ impl ContactModel {
             omega_rad_per_s: travel_omega,
         };
         let kinematics = self.params.kinematics;
-        let end = match self.params.stepping {
-            Stepping::MultiSlot | Stepping::SlotLimited => {
-                self.tread.travel(contact, kinematics, law, travel)
-            }
-            Stepping::SlotLimitedTread => self
+        let end = match tread {
+            TravelTread::InOneUpdate => self.tread.travel(contact, kinematics, law, travel),
+            TravelTread::SlotBySlot => self
                 .tread
                 .travel_slot_by_slot(contact, kinematics, law, travel),
         };
