@@ -100,7 +100,10 @@ def run(spec, out, fmu_path, scheduler=None, workers=None, serial=False, kill_ma
         try:
             for m in MODULES:
                 client.upload_file(str(HERE / m))
-            data = client.scatter(fmu_bytes, broadcast=True)
+            # The FMU as a task, which the scheduler computes again where a dead worker held its
+            # only copy. Scattered, it was forgotten there (the Active Memory Manager keeps one
+            # replica of scattered data) and every batch was cancelled.
+            data = client.submit(bytes, fmu_bytes, pure=False)
             work = batches(todo, len(client.scheduler_info()["workers"]) or 1)
             futures = [client.submit(run_batch, data, b, kill_marker, pure=False, retries=3) for b in work]
             bar = _progress(len(todo), progress)

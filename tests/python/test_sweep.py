@@ -7,6 +7,7 @@ import pathlib
 import subprocess
 import sys
 
+import dask
 import pyarrow.parquet as pq
 import pytest
 
@@ -81,9 +82,15 @@ def test_a_rerun_computes_nothing_new(spec, serial, fmu_path, tmp_path):
     assert table.drop(TIMING).equals(serial)
 
 
-def test_a_worker_killed_mid_sweep_loses_nothing(spec, serial, fmu_path, tmp_path):
+@pytest.mark.parametrize("replica_check", [None, "5ms"])
+def test_a_worker_killed_mid_sweep_loses_nothing(spec, serial, fmu_path, tmp_path, replica_check):
+    # With the Active Memory Manager dropping replicas every 5 ms, the worker that dies holds the
+    # only copy of what it had: a scattered FMU was lost then, and every batch with it.
     marker = tmp_path / "killed"
-    table, computed = sweep.run(spec, tmp_path / "out", fmu_path, workers=2, kill_marker=str(marker), progress=False)
+    interval = {"distributed.scheduler.active-memory-manager.interval": replica_check} if replica_check else {}
+    with dask.config.set(interval):
+        table, computed = sweep.run(spec, tmp_path / "out", fmu_path, workers=2, kill_marker=str(marker),
+                                    progress=False)
     assert marker.exists(), "a worker did die"
     assert computed == len(spec.stops())
     assert table.drop(TIMING).equals(serial)
