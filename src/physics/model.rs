@@ -358,6 +358,13 @@ impl<'a> Schedule<'a> {
         matches!(self, Schedule::Ramp { .. })
     }
 
+    /// Whether the advance ends by bounding the tread afresh on the end's friction and contact
+    /// (a ramp's last substep took the friction where it started, and a ramp of the road ends on
+    /// the end's), which takes the outputs' summary anew.
+    fn bounds_at_end(&self) -> bool {
+        self.is_ramp()
+    }
+
     /// The inputs `elapsed` into the advance.
     fn inputs_at(&self, elapsed: f64) -> Inputs {
         match *self {
@@ -877,9 +884,9 @@ impl ContactModel {
                     damping_s: p.damping.at(inputs.speed_m_per_s),
                 };
                 // Only an integrated wheel reads the summary of a substep; a prescribed one's
-                // outputs read the last, which a ramp's end bounds afresh anyway.
+                // outputs read the last, unless the end takes it anew.
                 let read = p.wheel.mode == WheelMode::Integrated
-                    || (!schedule.is_ramp() && dt - (elapsed + dt_sub) < SHORTEST_MOVE_S);
+                    || (!schedule.bounds_at_end() && dt - (elapsed + dt_sub) < SHORTEST_MOVE_S);
                 if read {
                     swept = Some(self.tread.sweep(&contact, p.kinematics, &law, sweep));
                 } else {
@@ -916,9 +923,7 @@ impl ContactModel {
         self.contact = contact_end;
         self.tread
             .refresh_nodes(&contact_end, p.kinematics, &self.params.tread_law());
-        if schedule.is_ramp() {
-            // The last substep took the friction where it started; a ramp of the road ends on
-            // the end's.
+        if schedule.bounds_at_end() {
             self.tread.bound_to(&self.params.tread_law());
         }
         self.inputs = *end;
