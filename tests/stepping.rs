@@ -274,22 +274,12 @@ fn triangle(t: f64) -> f64 {
 }
 
 /// One communication step of `h` whose inputs ramp from `start` to `end`, taken as `pieces`
-/// advances along that ramp (the load, the spin and the torques linear in time).
+/// advances along that ramp (every input linear in time, the ends exact).
 fn advance_in_pieces(m: &mut ContactModel, h: f64, pieces: usize, start: &Inputs, end: &Inputs) {
-    let on_the_ramp = |i: usize| {
-        let share = i as f64 / pieces as f64;
-        let lerp = |a: f64, b: f64| a + share * (b - a);
-        match i {
-            0 => *start,
-            i if i == pieces => *end,
-            _ => Inputs {
-                load_n: lerp(start.load_n, end.load_n),
-                wheel_speed_rad_per_s: lerp(start.wheel_speed_rad_per_s, end.wheel_speed_rad_per_s),
-                brake_torque_nm: lerp(start.brake_torque_nm, end.brake_torque_nm),
-                drive_torque_nm: lerp(start.drive_torque_nm, end.drive_torque_nm),
-                ..*start
-            },
-        }
+    let on_the_ramp = |i: usize| match i {
+        0 => *start,
+        i if i == pieces => *end,
+        _ => start.lerp(end, i as f64 / pieces as f64),
     };
     for i in 0..pieces {
         m.advance_ramp(h / pieces as f64, &on_the_ramp(i), &on_the_ramp(i + 1))

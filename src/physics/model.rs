@@ -306,7 +306,8 @@ impl Inputs {
         tread(self) == tread(other)
     }
 
-    fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
+    /// The inputs a share `s` of the way from these to `other`, each linear in `s`.
+    pub fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
         let l = |a: f64, b: f64| a + s * (b - a);
         Inputs {
             load_n: l(self.load_n, other.load_n),
@@ -788,23 +789,27 @@ impl ContactModel {
                 })
             };
             let longest_travel = remaining.min(MAX_TRAVEL_S).min(schedule.resolution());
+            // The longest substep other than a travel: the step's rest, the wheel's bound and the
+            // ramp's resolution.
+            let longest_substep = |contact: &Contact| {
+                remaining
+                    .min(self.max_substep(contact))
+                    .min(schedule.resolution())
+            };
             let (inputs, contact) = schedule.for_substep(&p, elapsed, |start, contact| {
                 if travels(start.speed_m_per_s).is_some() && contact.is_loaded() {
                     return longest_travel;
                 }
-                let longest = remaining
-                    .min(self.max_substep(contact))
-                    .min(schedule.resolution());
                 let (substep, _) = self
                     .tread
-                    .slot_substep(longest, slots_per_s(contact, spin(start)));
+                    .slot_substep(longest_substep(contact), slots_per_s(contact, spin(start)));
                 substep
             })?;
             let omega = spin(&inputs);
             let slots_per_s = slots_per_s(&contact, omega);
+            let longest = longest_substep(&contact);
             self.orient(omega);
             report.note(&contact, &mut was_saturated);
-            let max_substep = self.max_substep(&contact).min(schedule.resolution());
             let speed = self.direction * inputs.speed_m_per_s;
             let on_road = p.on_road(&inputs);
             let law = on_road.tread_law();
@@ -815,13 +820,13 @@ impl ContactModel {
             let mut travelled: Option<f64> = None;
             if !contact.is_loaded() {
                 self.tread.unload();
-                substep = remaining.min(max_substep);
+                substep = longest;
             } else if slots_per_s * MIN_TRANSIT_S > self.tread.len() as f64 {
                 // The tread crosses the contact (N slots) within MIN_TRANSIT_S: it is steady
                 // already. (This read N·rate·MIN_TRANSIT_S > 1 before, which took N = 100 as
                 // steady above 12 m/s and lost its transient: found by the speed issue's
                 // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
-                substep = remaining.min(max_substep);
+                substep = longest;
                 self.tread.march_steady(
                     &contact,
                     p.kinematics,
@@ -872,9 +877,7 @@ impl ContactModel {
                 let whole = ((dt - elapsed) * slots_per_s - 1.0).floor();
                 substep = whole / slots_per_s;
             } else {
-                let (dt_sub, phase_end) = self
-                    .tread
-                    .slot_substep(remaining.min(max_substep), slots_per_s);
+                let (dt_sub, phase_end) = self.tread.slot_substep(longest, slots_per_s);
                 substep = dt_sub;
                 let sweep = Sweep {
                     dt: dt_sub,
