@@ -1,6 +1,7 @@
 import json
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 
@@ -8,6 +9,29 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
+
+# The system tools some tests need, how to tell whether the machine has them, and how to get
+# them (Debian's package names, as .ci/run installs them).
+TOOLS = {
+    "wine": (lambda: shutil.which("wine"), "Wine, to run the Windows harness", "apt-get install wine64"),
+    "mingw-w64": (lambda: shutil.which("x86_64-w64-mingw32-gcc"), "mingw-w64, to build the Windows harness",
+                  "apt-get install gcc-mingw-w64-x86-64"),
+    "chromium": (lambda: shutil.which("chromium"), "Chromium, to render the FMU's documentation",
+                 "apt-get install chromium"),
+    "valgrind": (lambda: shutil.which("valgrind"), "valgrind", "apt-get install valgrind"),
+}
+
+
+def require(*tools):
+    """Skips the calling test, with the reason and the install command, when a tool is absent;
+    under `cargo xtask test --all` (BRAKE_CONTACT_NO_SKIP=1) an absent tool fails the test."""
+    for tool in tools:
+        present, what, install = TOOLS[tool]
+        if not present():
+            reason = f"needs {what}: {install}"
+            if os.environ.get("BRAKE_CONTACT_NO_SKIP") == "1":
+                pytest.fail(f"{reason} (--all skips nothing)")
+            pytest.skip(reason)
 
 
 @pytest.fixture(scope="session")

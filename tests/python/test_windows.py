@@ -16,6 +16,8 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
+from conftest import require
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 HARNESS = ROOT / "tests" / "windows" / "lifecycle.c"
 STUB = ROOT / "tests" / "windows" / "bcryptprimitives.c"
@@ -52,6 +54,7 @@ def test_the_fmu_carries_both_platforms(fmu_path):
 
 
 def test_the_dll_exports_the_34_functions_and_imports_only_windows_dlls(unpacked):
+    require("mingw-w64")
     dll = unpacked / "fmu" / "binaries" / "win64" / "BrakeContact.dll"
     so = unpacked / "fmu" / "binaries" / "linux64" / "BrakeContact.so"
     header = run(["x86_64-w64-mingw32-objdump", "-p", str(dll)])
@@ -64,7 +67,7 @@ def test_the_dll_exports_the_34_functions_and_imports_only_windows_dlls(unpacked
 
 
 def test_windows_under_wine_gives_the_linux_bits(unpacked, fmu_path):
-    assert shutil.which(MINGW) and shutil.which("wine"), "needs wine and mingw-w64 (.ci/run installs them)"
+    require("wine", "mingw-w64")
     md = read_model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     args = [md.guid] + [f"{n}={vr[n]}" for n in NAMES]

@@ -8,22 +8,105 @@ use crate::{root, Result};
 
 const MODEL_IDENTIFIER: &str = "BrakeContact";
 
-/// Builds and packages; returns the path of target/fmu/BrakeContact.fmu.
+/// Builds both platforms' libraries and packages target/fmu/BrakeContact.fmu: the
+/// distributable unit.
 pub fn package() -> Result<PathBuf> {
     let (library, out_dir) = build()?;
     let windows_library = build_windows(&library)?;
-    let description = out_dir.join("modelDescription.xml");
+    pack(
+        &out_dir.join("modelDescription.xml"),
+        &[
+            (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library),
+            (
+                format!("binaries/win64/{MODEL_IDENTIFIER}.dll"),
+                windows_library,
+            ),
+        ],
+        MODEL_IDENTIFIER,
+    )
+}
+
+/// This machine's library, built by a plain `cargo build` for the host's own C library.
+pub struct HostLibrary {
+    library: PathBuf,
+    out_dir: PathBuf,
+    folder: &'static str,
+    extension: &'static str,
+}
+
+/// Builds this machine's library only: what the demo needs, in a fraction of the
+/// distributable's build.
+pub fn build_host() -> Result<HostLibrary> {
+    let (folder, extension) = host_platform()?;
+    let output = crate::cargo()
+        .args([
+            "build",
+            "--release",
+            "--lib",
+            "--package",
+            "brake-contact",
+            "--message-format=json-render-diagnostics",
+        ])
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !output.status.success() {
+        return Err("cargo build of the FMU library failed".into());
+    }
+    let (library, out_dir) = artifacts(&output.stdout, extension)?;
+    Ok(HostLibrary {
+        library,
+        out_dir,
+        folder,
+        extension,
+    })
+}
+
+/// Packages the host's library alone as target/fmu/BrakeContact-<platform>.fmu, whose name
+/// says the one platform it carries.
+pub fn package_host(host: HostLibrary) -> Result<PathBuf> {
+    let HostLibrary {
+        library,
+        out_dir,
+        folder,
+        extension,
+    } = host;
+    pack(
+        &out_dir.join("modelDescription.xml"),
+        &[(
+            format!("binaries/{folder}/{MODEL_IDENTIFIER}.{extension}"),
+            library,
+        )],
+        &format!("{MODEL_IDENTIFIER}-{folder}"),
+    )
+}
+
+/// The FMI 2.0 platform folder and library extension of the machine xtask runs on.
+fn host_platform() -> Result<(&'static str, &'static str)> {
+    use std::env::consts::{ARCH, OS};
+    match (OS, ARCH) {
+        // fmpy looks in linux64 on any 64-bit Linux, aarch64 included.
+        ("linux", "x86_64" | "aarch64") => Ok(("linux64", "so")),
+        ("macos", "x86_64" | "aarch64") => Ok(("darwin64", "dylib")),
+        ("windows", "x86_64") => Ok(("win64", "dll")),
+        _ => Err(format!("no FMI 2.0 platform folder for {OS} on {ARCH}")),
+    }
+}
+
+/// Packages `binaries` (path in the archive, file) with the description, the documentation,
+/// the icon and the presets into target/fmu/<file_stem>.fmu; returns its path.
+fn pack(description: &Path, binaries: &[(String, PathBuf)], file_stem: &str) -> Result<PathBuf> {
     let target = root().join("target").join("fmu");
     std::fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
-    let fmu = target.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    let partial = target.join(format!("{MODEL_IDENTIFIER}.fmu.partial"));
+    let fmu = target.join(format!("{file_stem}.fmu"));
+    let partial = target.join(format!("{file_stem}.fmu.partial"));
     let resources = target.join("resources");
     if resources.exists() {
         std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
     }
     crate::fit::write_presets(&resources)?;
     let index = target.join("index.html");
-    let xml = std::fs::read_to_string(&description)
+    let xml = std::fs::read_to_string(description)
         .map_err(|e| format!("{}: {e}", description.display()))?;
     std::fs::write(&index, crate::docs::index_html(&xml)?)
         .map_err(|e| format!("{}: {e}", index.display()))?;
@@ -32,9 +115,8 @@ pub fn package() -> Result<PathBuf> {
     write_zip(
         &partial,
         &Archive {
-            description: &description,
-            library: &library,
-            windows_library: &windows_library,
+            description,
+            binaries,
             resources: &resources,
             index: &index,
             icon: &icon,
@@ -150,34 +232,13 @@ fn path_with(first: &Path) -> Result<std::ffi::OsString> {
 /// and everything since. A build on the developer's own Debian would need glibc ≥ 2.34.
 const GLIBC_BASELINE: &str = "2.17";
 const HOST_TRIPLE: &str = "x86_64-unknown-linux-gnu";
-const CARGO_ZIGBUILD_VERSION: &str = "0.24.1";
 
-/// cargo-zigbuild, installed once into target/tools; zig itself comes from the `ziglang`
-/// package in .venv (scripts/requirements.txt).
+/// cargo-zigbuild and zig, both from .venv (scripts/requirements/build.txt); returns the tool
+/// and the folder to put in front of PATH so that it finds zig.
 fn zigbuild() -> Result<(PathBuf, PathBuf)> {
-    let tools = root().join("target").join("tools");
-    let tool = tools.join("bin").join("cargo-zigbuild");
-    if !tool.exists() {
-        crate::run(
-            crate::cargo()
-                .args([
-                    "install",
-                    "--locked",
-                    "--quiet",
-                    "cargo-zigbuild",
-                    "--version",
-                    CARGO_ZIGBUILD_VERSION,
-                    "--root",
-                ])
-                .arg(&tools),
-        )?;
-    }
-    let python = crate::python::venv()?;
-    let venv_bin = python
-        .parent()
-        .ok_or("the venv's python has no folder")?
-        .to_path_buf();
-    Ok((tool, venv_bin))
+    crate::python::venv(&[crate::python::Packages::Demo, crate::python::Packages::Build])?;
+    let bin = crate::python::bin();
+    Ok((bin.join("cargo-zigbuild"), bin))
 }
 
 /// The Linux target, for glibc GLIBC_BASELINE (cargo-zigbuild's `triple.version` form).
@@ -214,9 +275,15 @@ fn build() -> Result<(PathBuf, PathBuf)> {
     if !output.status.success() {
         return Err("cargo zigbuild of the FMU library failed".into());
     }
+    artifacts(&output.stdout, "so")
+}
+
+/// The library (the artifact with this extension) and the build script's OUT_DIR, from
+/// cargo's JSON messages.
+fn artifacts(messages: &[u8], extension: &str) -> Result<(PathBuf, PathBuf)> {
     let mut library = None;
     let mut out_dir = None;
-    for line in String::from_utf8_lossy(&output.stdout).lines() {
+    for line in String::from_utf8_lossy(messages).lines() {
         let Ok(msg) = serde_json::from_str::<serde_json::Value>(line) else {
             continue;
         };
@@ -232,7 +299,7 @@ fn build() -> Result<(PathBuf, PathBuf)> {
                     library = files
                         .iter()
                         .filter_map(|f| f.as_str())
-                        .find(|f| f.ends_with(".so"))
+                        .find(|f| f.ends_with(&format!(".{extension}")))
                         .map(PathBuf::from)
                         .or(library);
                 }
@@ -249,8 +316,8 @@ fn build() -> Result<(PathBuf, PathBuf)> {
 /// What goes into the archive, each from its file.
 struct Archive<'a> {
     description: &'a Path,
-    library: &'a Path,
-    windows_library: &'a Path,
+    /// (path in the archive, file) of each platform's library.
+    binaries: &'a [(String, PathBuf)],
     resources: &'a Path,
     index: &'a Path,
     icon: &'a Path,
@@ -259,8 +326,7 @@ struct Archive<'a> {
 fn write_zip(path: &Path, archive: &Archive) -> Result {
     let Archive {
         description,
-        library,
-        windows_library,
+        binaries,
         resources,
         index,
         icon,
@@ -277,11 +343,9 @@ fn write_zip(path: &Path, archive: &Archive) -> Result {
     add("modelDescription.xml", description)?;
     add("model.png", icon)?;
     add("documentation/index.html", index)?;
-    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library)?;
-    add(
-        &format!("binaries/win64/{MODEL_IDENTIFIER}.dll"),
-        windows_library,
-    )?;
+    for (name, library) in binaries {
+        add(name, library)?;
+    }
     if resources.is_dir() {
         let mut entries: Vec<_> = std::fs::read_dir(resources)
             .map_err(|e| e.to_string())?

@@ -7,6 +7,7 @@ mod fmu;
 mod measurements;
 mod python;
 mod steady;
+mod test;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -15,9 +16,11 @@ const USAGE: &str = "\
 usage: cargo xtask <task>
 
 tasks:
-  fmu              build target/fmu/BrakeContact.fmu (release)
-  demo [--quick]   build the FMU, set up .venv, run the ABS demo into out/
-  test             build the FMU, run cargo test and the pytest suite (what CI runs)
+  fmu              build target/fmu/BrakeContact.fmu (release; linux64 for glibc 2.17, win64)
+  demo [--quick]   build this machine's library into target/fmu/BrakeContact-<platform>.fmu,
+                   set up .venv with the demo's packages, run the ABS demo into out/
+  test [--all]     every test, in timed phases, with a summary; a test whose system tool is
+                   missing is skipped with the install command; --all (CI) makes a skip a failure
   bench            criterion benchmarks of the physics and of the C ABI
   miri             the physics core's unit tests and the FFI layer (tests/miri_ffi.rs) under Miri
   fuzz [--seconds N] [TARGET ..]
@@ -37,7 +40,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::package().map(|p| println!("{}", p.display())),
         Some("demo") => demo(&args[1..]),
-        Some("test") => test(),
+        Some("test") => test::command(&args[1..]),
         Some("bench") => bench(),
         Some("fuzz") => fuzz(&args[1..]),
         Some("miri") => miri(),
@@ -82,9 +85,15 @@ pub fn cargo() -> Command {
     c
 }
 
+/// The host's library and the demo's Python packages, made side by side (the build is the
+/// compiler's work, the install the network's), then the host's FMU and the demo.
 fn demo(args: &[String]) -> Result {
-    let fmu = fmu::package()?;
-    let python = python::venv()?;
+    let packages = std::thread::spawn(|| python::venv(&[python::Packages::Demo]));
+    let library = fmu::build_host();
+    let python = packages
+        .join()
+        .map_err(|_| "the Python set-up panicked".to_string())??;
+    let fmu = fmu::package_host(library?)?;
     let out = root().join("out");
     let mut cmd = Command::new(python);
     cmd.current_dir(root())
@@ -97,47 +106,19 @@ fn demo(args: &[String]) -> Result {
     run(&mut cmd)
 }
 
-fn test() -> Result {
-    let fmu = fmu::package()?;
-    let probe = fmu::panic_probe_library()?;
-    run(cargo()
-        .args(["test", "--workspace", "--release"])
-        .env("BRAKE_CONTACT_FMU", &fmu)
-        .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe))?;
-    memcheck(&fmu)?;
-    miri()?;
-    let python = python::venv()?;
-    run(Command::new(python)
-        .current_dir(root())
-        .args(["-m", "pytest", "-q", "tests/python"])
-        .env("BRAKE_CONTACT_FMU", &fmu))
-}
-
-/// 1000 instantiate / step / state / free cycles through the C ABI under valgrind memcheck.
-fn memcheck(fmu: &Path) -> Result {
-    run(cargo().args(["build", "--release", "--example", "lifecycle"]))?;
-    let harness = root().join("target/release/examples/lifecycle");
-    // Natively first: the peak resident memory must not grow with the cycles.
-    run(Command::new(&harness)
-        .arg("1000")
-        .env("BRAKE_CONTACT_FMU", fmu))?;
-    run(Command::new("valgrind")
-        .args([
-            "--quiet",
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite,indirect",
-            "--error-exitcode=3",
-        ])
-        .arg(&harness)
-        .args(["1000", "--no-rss-check"])
-        .env("BRAKE_CONTACT_FMU", fmu))
-    .map_err(|e| format!("{e} (valgrind memcheck; install valgrind if it is missing)"))
-}
-
 /// The crate's unit tests (the physics core, settings, state machine) and the exports called
 /// as Rust functions (tests/miri_ffi.rs) under Miri on the nightly toolchain; adds the miri
 /// and rust-src components when they are missing.
 fn miri() -> Result {
+    if !test::has_nightly() {
+        run(Command::new("rustup").args([
+            "toolchain",
+            "install",
+            "nightly",
+            "--profile",
+            "minimal",
+        ]))?;
+    }
     run(Command::new("rustup").args([
         "component",
         "add",
@@ -215,7 +196,7 @@ fn sweep(args: &[String]) -> Result {
         return Err(USAGE.to_string());
     }
     let fmu = fmu::package()?;
-    let python = python::venv()?;
+    let python = python::venv(&[python::Packages::Demo, python::Packages::Sweep])?;
     run(Command::new(python)
         .current_dir(root())
         .arg("scripts/sweep.py")

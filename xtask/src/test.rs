@@ -1,0 +1,268 @@
+//! `cargo xtask test [--all]`: every test, in phases, each timed. A phase or a test that needs
+//! a system tool the machine lacks is skipped with the reason and the install command; the run
+//! ends with a summary of what ran, what was skipped and why. `--all` (what CI runs) makes
+//! any skip a failure.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use crate::python::{self, Packages};
+use crate::{cargo, fmu, root, run, Result};
+
+/// What became of a phase.
+enum Outcome {
+    Passed,
+    Failed(String),
+    /// Not run: why, and the command that installs what it needs.
+    Skipped(String),
+}
+
+struct Phase {
+    name: &'static str,
+    seconds: f64,
+    outcome: Outcome,
+}
+
+/// A test of the pytest suite that did not run, and why.
+struct SkippedTest {
+    name: String,
+    reason: String,
+}
+
+pub fn command(args: &[String]) -> Result {
+    let all = match args {
+        [] => false,
+        [flag] if flag == "--all" => true,
+        _ => return Err("usage: cargo xtask test [--all]".into()),
+    };
+    let mut run = Run {
+        all,
+        phases: Vec::new(),
+        skipped_tests: Vec::new(),
+    };
+    let packaged = run.phase("package the FMU (both platforms)", || {
+        python::venv(&Packages::ALL)?;
+        fmu::package()
+    });
+    let probe = run.phase("panic-probe library", fmu::panic_probe_library);
+    if let (Some(fmu), Some(probe)) = (packaged, probe) {
+        run.phase("cargo test (physics, C ABI, description)", || {
+            crate::run(
+                cargo()
+                    .args(["test", "--workspace", "--release"])
+                    .env("BRAKE_CONTACT_FMU", &fmu)
+                    .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe),
+            )
+        });
+        run.needing("valgrind memcheck", &["valgrind"], || memcheck(&fmu));
+        run.needing_nightly_miri();
+        let junit = root().join("target").join("pytest.xml");
+        run.phase("pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)", || {
+            pytest(&fmu, &junit, all)
+        });
+        run.skipped_tests = skipped_tests(&junit);
+    }
+    run.summary()
+}
+
+struct Run {
+    all: bool,
+    phases: Vec<Phase>,
+    skipped_tests: Vec<SkippedTest>,
+}
+
+impl Run {
+    /// Runs one phase, timed; its value when it passed.
+    fn phase<T>(&mut self, name: &'static str, body: impl FnOnce() -> Result<T>) -> Option<T> {
+        eprintln!("xtask test: {name}");
+        let start = Instant::now();
+        let result = body();
+        let (outcome, value) = match result {
+            Ok(v) => (Outcome::Passed, Some(v)),
+            Err(e) => (Outcome::Failed(e), None),
+        };
+        self.phases.push(Phase {
+            name,
+            seconds: start.elapsed().as_secs_f64(),
+            outcome,
+        });
+        value
+    }
+
+    /// A phase that needs system tools: skipped (failed under --all) when one is missing.
+    fn needing(&mut self, name: &'static str, tools: &[&str], body: impl FnOnce() -> Result) {
+        match tools.iter().find(|t| !on_path(t)) {
+            None => {
+                self.phase(name, body);
+            }
+            Some(tool) => self.skip(
+                name,
+                format!("needs {tool}: apt-get install {}", debian_package(tool)),
+            ),
+        }
+    }
+
+    /// Miri runs on the nightly toolchain; without one, the phase is skipped unless --all,
+    /// which installs it.
+    fn needing_nightly_miri(&mut self) {
+        let name = "Miri (unit tests and the FFI layer)";
+        let install = "rustup toolchain install nightly --profile minimal --component miri,rust-src";
+        if self.all || has_nightly() {
+            self.phase(name, crate::miri);
+        } else {
+            self.skip(name, format!("needs the nightly toolchain: {install}"));
+        }
+    }
+
+    fn skip(&mut self, name: &'static str, reason: String) {
+        eprintln!("xtask test: {name}: skipped, {reason}");
+        self.phases.push(Phase {
+            name,
+            seconds: 0.0,
+            outcome: Outcome::Skipped(reason),
+        });
+    }
+
+    /// Prints what ran, its time, and what was skipped and why; an error when anything
+    /// failed, or under --all when anything was skipped.
+    fn summary(&self) -> Result {
+        let mut failed = 0;
+        let mut skipped = 0;
+        println!("\nxtask test: summary");
+        for phase in &self.phases {
+            let (word, detail) = match &phase.outcome {
+                Outcome::Passed => ("passed ", String::new()),
+                Outcome::Failed(e) => {
+                    failed += 1;
+                    ("FAILED ", format!(": {e}"))
+                }
+                Outcome::Skipped(why) => {
+                    skipped += 1;
+                    ("skipped", format!(": {why}"))
+                }
+            };
+            println!(
+                "  {word} {:>7.1} s  {}{detail}",
+                phase.seconds, phase.name
+            );
+        }
+        let total: f64 = self.phases.iter().map(|p| p.seconds).sum();
+        println!("  total   {total:>7.1} s");
+        if !self.skipped_tests.is_empty() {
+            println!("  pytest skipped {} test(s):", self.skipped_tests.len());
+            for t in &self.skipped_tests {
+                println!("    {}: {}", t.name, t.reason);
+            }
+        }
+        skipped += self.skipped_tests.len();
+        match (failed, skipped) {
+            (0, 0) => Ok(()),
+            (0, n) if !self.all => {
+                println!("  {n} skipped; `cargo xtask test --all` runs everything or fails");
+                Ok(())
+            }
+            (0, n) => Err(format!("{n} skipped under --all, which skips nothing")),
+            (n, _) => Err(format!("{n} phase(s) failed")),
+        }
+    }
+}
+
+fn on_path(tool: &str) -> bool {
+    std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default())
+        .any(|dir| dir.join(tool).is_file())
+}
+
+/// The Debian package that brings a tool (what .ci/run installs).
+fn debian_package(tool: &str) -> &str {
+    match tool {
+        "wine" => "wine64",
+        "x86_64-w64-mingw32-gcc" => "gcc-mingw-w64-x86-64",
+        other => other,
+    }
+}
+
+pub fn has_nightly() -> bool {
+    Command::new("rustup")
+        .args(["run", "nightly", "rustc", "--version"])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// 1000 instantiate / step / state / free cycles through the C ABI under valgrind memcheck.
+fn memcheck(fmu: &Path) -> Result {
+    run(cargo().args(["build", "--release", "--example", "lifecycle"]))?;
+    let harness = root().join("target/release/examples/lifecycle");
+    // Natively first: the peak resident memory must not grow with the cycles.
+    run(Command::new(&harness)
+        .arg("1000")
+        .env("BRAKE_CONTACT_FMU", fmu))?;
+    run(Command::new("valgrind")
+        .args([
+            "--quiet",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--error-exitcode=3",
+        ])
+        .arg(&harness)
+        .args(["1000", "--no-rss-check"])
+        .env("BRAKE_CONTACT_FMU", fmu))
+}
+
+/// The pytest suite on the packaged FMU, with a JUnit report of what it skipped. ecospy's
+/// engine finds libtbb.so.12 in .venv/lib (the `tbb` wheel).
+fn pytest(fmu: &Path, junit: &Path, all: bool) -> Result {
+    let python = python::venv(&Packages::ALL)?;
+    let library_path = std::env::join_paths(
+        std::iter::once(python::lib()).chain(std::env::split_paths(
+            &std::env::var_os("LD_LIBRARY_PATH").unwrap_or_default(),
+        )),
+    )
+    .map_err(|e| e.to_string())?;
+    let mut cmd = Command::new(python);
+    cmd.current_dir(root())
+        .args(["-m", "pytest", "-q", "-rs", "--durations=15", "tests/python"])
+        .arg(format!("--junitxml={}", junit.display()))
+        .env("BRAKE_CONTACT_FMU", fmu)
+        .env("LD_LIBRARY_PATH", library_path);
+    if all {
+        cmd.env("BRAKE_CONTACT_NO_SKIP", "1");
+    }
+    run(&mut cmd)
+}
+
+/// The skipped test cases of a JUnit report (pytest's), with their reasons.
+fn skipped_tests(junit: &PathBuf) -> Vec<SkippedTest> {
+    let Ok(xml) = std::fs::read_to_string(junit) else {
+        return Vec::new();
+    };
+    let mut reader = quick_xml::Reader::from_str(&xml);
+    let mut case = String::new();
+    let mut found = Vec::new();
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e)) => {
+                let attribute = |key: &[u8]| {
+                    e.attributes()
+                        .flatten()
+                        .find(|a| a.key.as_ref() == key)
+                        .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
+                        .unwrap_or_default()
+                };
+                match e.name().as_ref() {
+                    b"testcase" => {
+                        case = format!("{}::{}", attribute(b"classname"), attribute(b"name"))
+                    }
+                    b"skipped" => found.push(SkippedTest {
+                        name: case.clone(),
+                        reason: attribute(b"message"),
+                    }),
+                    _ => {}
+                }
+            }
+            Ok(quick_xml::events::Event::Eof) | Err(_) => break,
+            _ => {}
+        }
+    }
+    found
+}
