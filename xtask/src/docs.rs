@@ -190,7 +190,7 @@ pub fn model_png(target: &Path) -> Result {
     let json = serde_json::json!({"x": s.x_m, "p": s.pressure_pa, "tau": s.stress_pa});
     let data = target.with_extension("json");
     std::fs::write(&data, json.to_string()).map_err(|e| format!("{}: {e}", data.display()))?;
-    let python = crate::python::venv()?;
+    let python = crate::python::venv(&[crate::python::Packages::Demo])?;
     crate::run(
         Command::new(python)
             .current_dir(root())
