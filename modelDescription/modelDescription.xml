@@ -192,7 +192,7 @@
       <Real unit="N.m" min="0" max="1e6" start="0"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="Fx" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Longitudinal force of the road on the tire; negative when braking">
+    <ScalarVariable name="Fx" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Longitudinal force of the road on the tire, ISO 8855 x; when braking it opposes the travel: negative braking forward, positive braking in reverse">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 29 -->
@@ -200,11 +200,11 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="slip" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Brake slip (V - omega*re)/max(|V|, |omega*re|): positive when braking (the opposite sign of ISO 8855 kappa)">
+    <ScalarVariable name="slip" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Brake slip s*(V - omega*re)/max(|V|, |omega*re|), s the direction of travel (the sign of V, or of omega when V = 0): positive when braking and negative when driving, forward and in reverse alike; 1 for a locked wheel, -1 for a wheel spinning at standstill, between 1 and 2 for a wheel spinning against its travel; 0 when |V| and |omega*re| are both below 1 mm/s. Where |V| &gt;= |omega*re| it is -kappa of ISO 8855 (kappa = (omega*re - V)/|V|, which has the sign of Fx) travelling forward and +kappa in reverse">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="lambda0" valueReference="33" causality="output" variability="continuous" initial="calculated" description="The paper's centre slip (V - omega*h)/max(|V|, |omega*h|)">
+    <ScalarVariable name="lambda0" valueReference="33" causality="output" variability="continuous" initial="calculated" description="The paper's centre slip s*(V - omega*h)/max(|V|, |omega*h|), at the loaded radius h, signed like slip (s the direction of travel): positive when braking and negative when driving, forward and in reverse alike; 1 for a locked wheel">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 32 -->

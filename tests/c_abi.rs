@@ -490,3 +490,239 @@ fn the_library_needs_nothing_newer_than_glibc_2_17() {
         );
     }
 }
+
+/// The declared (min, max) of a Real variable, read from the packaged description.
+fn declared_range(name: &str) -> (f64, f64) {
+    let xml = packaged_description();
+    let start = xml
+        .find(&format!("<ScalarVariable name=\"{name}\" "))
+        .unwrap_or_else(|| panic!("no variable {name:?}"));
+    let element = &xml[start..start + xml[start..].find("</ScalarVariable>").unwrap()];
+    let attribute = |key: &str| -> f64 {
+        let k = format!(" {key}=\"");
+        let from = element
+            .find(&k)
+            .unwrap_or_else(|| panic!("{name} has no {key}"))
+            + k.len();
+        element[from..from + element[from..].find('"').unwrap()]
+            .parse()
+            .unwrap()
+    };
+    (attribute("min"), attribute("max"))
+}
+
+/// A prescribed wheel started steady at V and ω (ω given from the free-rolling spin V/re, re
+/// read from the FMU), after 5 ms: (slip, lambda0, Fx, re, h).
+fn prescribed_slip(api: &Api, v: f64, omega_of_free: impl Fn(f64) -> f64) -> [f64; 5] {
+    let probe = Instance::new(api, "re");
+    probe.initialize(None);
+    let re = probe.get(vr("re"));
+    let i = Instance::new(api, "quadrant");
+    assert_eq!(i.set(vr("V"), v), OK);
+    assert_eq!(i.set(vr("omega"), omega_of_free(v / re)), OK);
+    i.initialize(None);
+    assert_eq!(i.get(vr("re")), re);
+    for n in 0..5 {
+        assert_eq!(i.step(n as f64 * 1e-3, 1e-3), OK, "{}", i.log.text());
+    }
+    [
+        i.get(vr("slip")),
+        i.get(vr("lambda0")),
+        i.get(vr("Fx")),
+        re,
+        i.get(vr("h")),
+    ]
+}
+
+/// s·(V − ω·r)/max(|V|, |ω·r|), s the sign of V, or of ω when V = 0.
+fn slip_closed_form(v: f64, omega: f64, radius: f64) -> f64 {
+    let s = if v != 0.0 { v.signum() } else { omega.signum() };
+    s * (v - omega * radius) / v.abs().max((omega * radius).abs())
+}
+
+#[test]
+fn slip_and_lambda0_are_positive_braking_in_all_four_quadrants() {
+    let api = Api::load();
+    for v in [5.0, -5.0] {
+        for (factor, expected) in [(1.0 - 0.034, 0.034), (1.0 + 0.034, -0.034 / 1.034)] {
+            let [slip, lambda0, fx, re, h] = prescribed_slip(&api, v, |free| free * factor);
+            let omega = v / re * factor;
+            assert!(
+                (slip - expected).abs() < 1e-12,
+                "V={v}: slip {slip} vs {expected}"
+            );
+            assert!((slip - slip_closed_form(v, omega, re)).abs() < 1e-15);
+            assert!((lambda0 - slip_closed_form(v, omega, h)).abs() < 1e-15);
+            assert_eq!(lambda0.signum(), expected.signum());
+            // Braking (slip > 0) opposes the travel, driving pushes along it: s·Fx·slip < 0.
+            assert!(v.signum() * fx * slip < 0.0, "V={v}: Fx {fx}, slip {slip}");
+        }
+    }
+    // The first-time user's case: braking in reverse, V = −5 m/s, Fx ≈ +1160 N, slip +0.034.
+    let [slip, _, fx, _, _] = prescribed_slip(&api, -5.0, |free| free * (1.0 - 0.034));
+    assert!(
+        fx > 500.0 && (slip - 0.034).abs() < 1e-12,
+        "Fx {fx}, slip {slip}"
+    );
+}
+
+#[test]
+fn slip_of_a_locked_a_spinning_and_a_reversed_wheel() {
+    let api = Api::load();
+    for v in [5.0, -5.0] {
+        // Locked: +1 in both directions, the force against the travel.
+        let [slip, lambda0, fx, _, _] = prescribed_slip(&api, v, |_| 0.0);
+        assert_eq!((slip, lambda0), (1.0, 1.0), "V={v}");
+        assert!(v.signum() * fx < -100.0, "V={v}: Fx {fx}");
+        // Spinning against the travel, ω·re = −V/2: 1.5; ω·re = −V: 2.
+        for (back, expected) in [(0.5, 1.5), (1.0, 2.0)] {
+            let [slip, _, fx, _, _] = prescribed_slip(&api, v, |free| -back * free);
+            assert!(
+                (slip - expected).abs() < 1e-12,
+                "V={v}: {slip} vs {expected}"
+            );
+            assert!(v.signum() * fx < -100.0, "V={v}: Fx {fx}");
+        }
+    }
+    // Driving from standstill: V = 0, the wheel spinning either way: −1, the force along ω.
+    for omega in [10.0, -10.0] {
+        let [slip, lambda0, fx, _, _] = prescribed_slip(&api, 0.0, |_| omega);
+        assert_eq!((slip, lambda0), (-1.0, -1.0), "ω={omega}");
+        assert!(omega.signum() * fx > 100.0, "ω={omega}: Fx {fx}");
+    }
+}
+
+/// A call's status and the lines it logged: (status, category, message) each.
+type Logged = (c_int, Vec<(c_int, String, String)>);
+
+/// The log lines of one call: clears the log, runs it, returns its status and the lines.
+fn logged(i: &Instance, call: impl FnOnce() -> c_int) -> Logged {
+    i.log.clear();
+    let status = call();
+    (status, i.log.lines.lock().unwrap().clone())
+}
+
+#[test]
+fn an_integrated_wheel_spinning_past_the_declared_omega_warns_once_per_excursion() {
+    let api = Api::load();
+    let (lo, hi) = declared_range("omega");
+    assert!(lo < 0.0 && hi > 0.0);
+    let i = Instance::new(&api, "spin");
+    unsafe { assert_eq!((api.fmi2SetInteger)(i.c, &vr("wheel.mode"), 1, &2), OK) };
+    assert_eq!(i.set(vr("Fz"), 100.0), OK);
+    assert_eq!(i.set(vr("V"), 20.0), OK);
+    i.initialize(None);
+    let at_start = i.save();
+    let h = 1e-3;
+    let mut t = 0.0;
+    let mut step = |i: &Instance| {
+        let r = logged(i, || i.step(t, h));
+        t += h;
+        let outputs =
+            ["Fx", "slip", "lambda0", "omegaWheel", "omegaDot", "mu"].map(|n| i.get(vr(n)));
+        assert!(outputs.iter().all(|v| v.is_finite()), "{outputs:?}");
+        r
+    };
+    // Spins up under a large drive torque on a light load, and leaves the range.
+    let spin_up = |i: &Instance, step: &mut dyn FnMut(&Instance) -> Logged| {
+        assert_eq!(i.set(vr("Td"), 20000.0), OK);
+        assert_eq!(i.set(vr("Tb"), 0.0), OK);
+        for _ in 0..2000 {
+            let before = i.get(vr("omegaWheel"));
+            let (status, lines) = step(i);
+            let after = i.get(vr("omegaWheel"));
+            if after <= hi {
+                assert_eq!(status, OK, "{lines:?}");
+                continue;
+            }
+            assert!(before <= hi, "{before}");
+            assert_eq!(status, WARNING, "the crossing step warns: {lines:?}");
+            assert_eq!(lines.len(), 1, "one line: {lines:?}");
+            let (s, category, message) = &lines[0];
+            assert_eq!((*s, category.as_str()), (WARNING, "logStatusWarning"));
+            assert!(message.starts_with("fmi2DoStep: "), "{message}");
+            for part in [
+                "omegaWheel".to_string(),
+                format!("{after} rad/s"),
+                format!("[{lo}, {hi}] rad/s"),
+                "Td = 20000 N.m".into(),
+                "Tb = 0 N.m".into(),
+                "Fz = 100 N".into(),
+                "V = 20 m/s".into(),
+            ] {
+                assert!(message.contains(&part), "{part:?} not in {message}");
+            }
+            return after;
+        }
+        panic!(
+            "omegaWheel = {} never left the range",
+            i.get(vr("omegaWheel"))
+        );
+    };
+    let first = spin_up(&i, &mut step);
+    // Out of the range, the following steps are fmi2OK; the spin goes on, not limited.
+    let out = i.save(); // out of the range already: a state to come back to below
+    for _ in 0..20 {
+        let (status, lines) = step(&i);
+        assert_eq!((status, lines.len()), (OK, 0), "{lines:?}");
+    }
+    let further = i.get(vr("omegaWheel"));
+    assert!(further > first + 100.0, "{first} → {further}: not clamped");
+    // Whether the spin is out is part of the state (it follows from the spin, which the FMU
+    // state keeps): restored, and through serialization, the instance is still out and does
+    // not warn again.
+    let mut size = 0;
+    let mut back = null_mut();
+    unsafe {
+        assert_eq!((api.fmi2SerializedFMUstateSize)(i.c, out, &mut size), OK);
+        let mut bytes = vec![0 as std::ffi::c_char; size];
+        assert_eq!(
+            (api.fmi2SerializeFMUstate)(i.c, out, bytes.as_mut_ptr(), size),
+            OK
+        );
+        assert_eq!(
+            (api.fmi2DeSerializeFMUstate)(i.c, bytes.as_ptr(), size, &mut back),
+            OK
+        );
+    }
+    for state in [out, back] {
+        assert_eq!(i.restore(state), OK);
+        let time = unsafe {
+            let mut time = 0.0;
+            assert_eq!((api.fmi2GetRealStatus)(i.c, 2, &mut time), OK);
+            time
+        };
+        let (status, lines) = logged(&i, || i.step(time, h));
+        assert_eq!((status, lines.len()), (OK, 0), "{lines:?}");
+        assert!(i.get(vr("omegaWheel")) > hi);
+    }
+    i.free_state(out);
+    i.free_state(back);
+    let mut time = 0.0;
+    unsafe { assert_eq!((api.fmi2GetRealStatus)(i.c, 2, &mut time), OK) };
+    t = time;
+    // Braked back inside the range: no word on the way in.
+    assert_eq!(i.set(vr("Td"), 0.0), OK);
+    assert_eq!(i.set(vr("Tb"), 40000.0), OK);
+    let mut step = |i: &Instance| {
+        let r = logged(i, || i.step(t, h));
+        t += h;
+        r
+    };
+    while i.get(vr("omegaWheel")) > 0.8 * hi {
+        let (status, lines) = step(&i);
+        assert_eq!((status, lines.len()), (OK, 0), "{lines:?}");
+    }
+    // And out again: a second warning.
+    spin_up(&i, &mut step);
+    // A state from inside the range, restored, warns again when it crosses.
+    assert_eq!(i.restore(at_start), OK);
+    i.free_state(at_start);
+    let mut t = 0.0;
+    let mut step = |i: &Instance| {
+        let r = logged(i, || i.step(t, h));
+        t += h;
+        r
+    };
+    spin_up(&i, &mut step);
+}

@@ -164,7 +164,9 @@ fn mirror_symmetry_is_exact() {
             );
             assert_eq!(ra.wheel_speed_rad_per_s, -rb.wheel_speed_rad_per_s);
             assert_eq!(ra.breakaway_x_m, -rb.breakaway_x_m);
-            assert_eq!(ra.slip, -rb.slip);
+            // Slip is signed by the direction of travel: the mirror brakes alike.
+            assert_eq!(ra.slip, rb.slip);
+            assert_eq!(ra.centre_slip, rb.centre_slip);
         }
         let (pa, pb) = (a.profile_at(0.01), b.profile_at(-0.01));
         assert_eq!(pa.stress_pa, -pb.stress_pa);
@@ -843,4 +845,233 @@ fn short_steps_converge_and_leave_no_substeps_of_rounding() {
         100.0 * worst[1]
     );
     assert!(worst.iter().all(|w| *w < 5e-4), "{worst:?}");
+}
+
+/// The direction of travel that signs the slip: the sign of V, or of ω when V = 0.
+fn travel_sign(inputs: &Inputs) -> f64 {
+    if inputs.speed_m_per_s != 0.0 {
+        inputs.speed_m_per_s.signum()
+    } else {
+        inputs.wheel_speed_rad_per_s.signum()
+    }
+}
+
+/// The slip's closed form s·(V − ω·r)/max(|V|, |ω·r|) for a radius r.
+fn slip_closed_form(inputs: &Inputs, radius_m: f64) -> f64 {
+    let (v, rolling) = (
+        inputs.speed_m_per_s,
+        inputs.wheel_speed_rad_per_s * radius_m,
+    );
+    travel_sign(inputs) * (v - rolling) / v.abs().max(rolling.abs())
+}
+
+/// A steady prescribed wheel at these V and ω, moved on 5 ms: its report and its contact.
+fn steady_report(v: f64, omega: f64) -> (Inputs, ContactReport, Contact) {
+    let (p, base) = table6();
+    let inputs = Inputs {
+        speed_m_per_s: v,
+        wheel_speed_rad_per_s: omega,
+        ..base
+    };
+    let mut m = ContactModel::new(p, &inputs, Start::Steady).unwrap();
+    for _ in 0..5 {
+        m.advance(1e-3, &inputs).unwrap();
+    }
+    (inputs, m.report(), *m.contact())
+}
+
+fn free_rolling_radius() -> f64 {
+    let (p, base) = table6();
+    Contact::new(&p.tire, p.pressure, base.load_n, base.inflation_pa)
+        .unwrap()
+        .free_rolling_radius_m
+}
+
+#[test]
+fn slip_is_positive_braking_and_negative_driving_in_both_directions() {
+    let re = free_rolling_radius();
+    for v in [5.0, -5.0] {
+        for (what, factor, expected) in [
+            ("braking", 1.0 - 0.034, 0.034),
+            ("driving", 1.0 + 0.034, -0.034 / 1.034),
+        ] {
+            let (inputs, r, c) = steady_report(v, v / re * factor);
+            assert!(
+                (r.slip - expected).abs() < 1e-12,
+                "V={v} {what}: slip {} vs {expected}",
+                r.slip
+            );
+            assert!((r.slip - slip_closed_form(&inputs, re)).abs() < 1e-15);
+            let lambda0 = slip_closed_form(&inputs, c.loaded_radius_m);
+            assert!(
+                (r.centre_slip - lambda0).abs() < 1e-15,
+                "V={v} {what}: lambda0 {} vs {lambda0}",
+                r.centre_slip
+            );
+            assert_eq!(r.centre_slip.signum(), expected.signum(), "V={v} {what}");
+            // Braking opposes the travel, driving pushes along it.
+            let along = v.signum() * r.longitudinal_force_n;
+            match what {
+                "braking" => assert!(along < -100.0, "V={v}: Fx {}", r.longitudinal_force_n),
+                _ => assert!(along > 100.0, "V={v}: Fx {}", r.longitudinal_force_n),
+            }
+            // The mirrored wheel has the mirrored force and the same slip, bit for bit.
+            let (_, mirrored, _) = steady_report(-v, -v / re * factor);
+            assert_eq!(mirrored.slip, r.slip);
+            assert_eq!(mirrored.centre_slip, r.centre_slip);
+            assert_eq!(mirrored.longitudinal_force_n, -r.longitudinal_force_n);
+        }
+    }
+}
+
+#[test]
+fn a_locked_wheel_has_slip_one_in_both_directions() {
+    for v in [5.0, -5.0] {
+        let (_, r, _) = steady_report(v, 0.0);
+        assert_eq!(r.slip, 1.0, "V={v}");
+        assert_eq!(r.centre_slip, 1.0, "V={v}");
+        assert!(v.signum() * r.longitudinal_force_n < -100.0, "V={v}: {r:?}");
+    }
+}
+
+#[test]
+fn a_wheel_spinning_at_standstill_drives_with_slip_minus_one() {
+    for omega in [10.0, -10.0] {
+        let (inputs, r, _) = steady_report(0.0, omega);
+        assert_eq!(travel_sign(&inputs), omega.signum());
+        assert_eq!(r.slip, -1.0, "ω={omega}");
+        assert_eq!(r.centre_slip, -1.0, "ω={omega}");
+        // The spinning tread pushes the car the way the wheel turns.
+        assert!(
+            omega.signum() * r.longitudinal_force_n > 100.0,
+            "ω={omega}: {r:?}"
+        );
+    }
+}
+
+#[test]
+fn a_wheel_spinning_against_its_travel_has_slip_between_one_and_two() {
+    let re = free_rolling_radius();
+    for v in [5.0, -5.0] {
+        // ω·re = −V/2, −V and −2V: slip 1 + 1/2, 2 and (1 + 2)/2.
+        for (back, expected) in [(0.5, 1.5), (1.0, 2.0), (2.0, 1.5)] {
+            let (inputs, r, _) = steady_report(v, -back * v / re);
+            assert!(
+                (r.slip - expected).abs() < 1e-12,
+                "V={v}, ω·re = {}·V: slip {} vs {expected}",
+                -back,
+                r.slip
+            );
+            assert!((r.slip - slip_closed_form(&inputs, re)).abs() < 1e-15);
+            assert!(r.centre_slip > 1.0 && r.centre_slip <= 2.0, "{r:?}");
+            // The tread slides against the travel's direction: the force opposes the travel.
+            assert!(v.signum() * r.longitudinal_force_n < -100.0, "V={v}: {r:?}");
+        }
+    }
+}
+
+#[test]
+fn the_force_opposes_the_travel_wherever_the_slip_brakes() {
+    // With s the direction of travel, s·Fx·slip ≤ 0: a braking slip (> 0) has the force
+    // against the travel, a driving slip (< 0) along it, in all four quadrants and through
+    // standstill. (Fx·slip alone changes sign in reverse: there a braking Fx is > 0.)
+    let re = free_rolling_radius();
+    let mut checked = 0;
+    for v in [-20.0, -5.0, -0.5, 0.0, 0.5, 5.0, 20.0] {
+        for rolling in [
+            -25.0, -22.0, -18.0, -6.0, -5.5, -4.5, -0.6, -0.45, 0.0, 0.45, 0.6, 4.5, 5.5, 6.0,
+            18.0, 22.0, 25.0,
+        ] {
+            let (inputs, r, _) = steady_report(v, rolling / re);
+            if r.slip.abs() < 0.05 {
+                continue;
+            }
+            let s = travel_sign(&inputs);
+            assert!(
+                s * r.longitudinal_force_n * r.slip <= 0.0,
+                "V={v}, ω·re={}: slip {}, Fx {}",
+                inputs.wheel_speed_rad_per_s * re,
+                r.slip,
+                r.longitudinal_force_n
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 40, "{checked}");
+}
+
+#[test]
+fn regularised_slip_closed_forms() {
+    use brake_contact::physics::model::regularised_slip;
+    assert_eq!(regularised_slip(5.0, 4.0), 0.2);
+    assert_eq!(regularised_slip(-5.0, -4.0), 0.2);
+    assert_eq!(regularised_slip(5.0, 0.0), 1.0);
+    assert_eq!(regularised_slip(-5.0, 0.0), 1.0);
+    assert_eq!(regularised_slip(0.0, 3.0), -1.0);
+    assert_eq!(regularised_slip(0.0, -3.0), -1.0);
+    assert_eq!(regularised_slip(4.0, 5.0), -0.2);
+    assert_eq!(regularised_slip(-4.0, -5.0), -0.2);
+    assert_eq!(regularised_slip(5.0, -5.0), 2.0);
+    assert_eq!(regularised_slip(-5.0, 5.0), 2.0);
+    // Below 1 mm/s both ways: 0, as before.
+    assert_eq!(regularised_slip(9e-4, -5e-4), 0.0);
+    assert_eq!(regularised_slip(0.0, 0.0), 0.0);
+}
+
+/// An integrated wheel under a large drive torque on a light load spins past a watched range:
+/// the step that leaves it reports it, once, with the spin not limited; back inside, the next
+/// crossing reports again.
+#[test]
+fn an_integrated_wheel_leaving_the_watched_spins_is_reported_once_per_excursion() {
+    let (mut p, base) = table6();
+    p.wheel.mode = WheelMode::Integrated;
+    p.wheel.inertia_kg_m2 = 0.1;
+    let c = Contact::new(&p.tire, p.pressure, 100.0, base.inflation_pa).unwrap();
+    let start = Inputs {
+        load_n: 100.0,
+        speed_m_per_s: 20.0,
+        wheel_speed_rad_per_s: 20.0 / c.free_rolling_radius_m,
+        ..base
+    };
+    let range = SpinRange {
+        min_rad_per_s: -5000.0,
+        max_rad_per_s: 5000.0,
+    };
+    let driven = Inputs {
+        drive_torque_nm: 1000.0,
+        ..start
+    };
+    let braked = Inputs {
+        brake_torque_nm: 2000.0,
+        ..start
+    };
+    let mut m = ContactModel::new(p, &start, Start::Steady).unwrap();
+    let mut reports = Vec::new();
+    let mut run = |m: &mut ContactModel, inputs: &Inputs, until: &dyn Fn(f64) -> bool| {
+        for _ in 0..2000 {
+            let before = m.wheel_speed_rad_per_s();
+            let r = m
+                .advance_ramp_watching(1e-2, inputs, inputs, &range)
+                .unwrap();
+            let after = m.wheel_speed_rad_per_s();
+            assert!(after.is_finite() && m.report().longitudinal_force_n.is_finite());
+            reports.push((before, after, r.left_spin_range));
+            if until(after) {
+                return;
+            }
+        }
+        panic!("ω = {} never got there", m.wheel_speed_rad_per_s());
+    };
+    run(&mut m, &driven, &|w| w > 5500.0);
+    run(&mut m, &braked, &|w| w < 4000.0);
+    run(&mut m, &driven, &|w| w > 5200.0);
+    let reported: Vec<_> = reports.iter().filter(|r| r.2.is_some()).collect();
+    assert_eq!(reported.len(), 2, "{reported:?}");
+    for (before, after, x) in reported {
+        assert!(*before <= 5000.0 && *after > 5000.0, "{before} → {after}");
+        assert_eq!(x.unwrap().spin_rad_per_s, *after, "the spin is not limited");
+    }
+    // A plain advance watches nothing.
+    let r = m.advance(1e-2, &driven).unwrap();
+    assert!(r.left_spin_range.is_none());
 }

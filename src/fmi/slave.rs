@@ -12,7 +12,7 @@ use super::status::{Category, Failure, FmiResult, Status};
 use crate::physics::geometry::MAX_DEFLECTION_RATIO;
 use crate::physics::{
     free_rolling_spin, ContactError, ContactModel, ContactReport, Excursion, Inputs, ModelParams,
-    ProfilePoint, Start, WheelMode,
+    ProfilePoint, SpinRange, Start, WheelMode,
 };
 
 /// Number of sample points of each `contact.*` array.
@@ -253,15 +253,43 @@ impl Slave {
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
         let model = self.build_model()?;
         let excursion = Excursion::of(model.contact());
+        let spin = model.wheel_speed_rad_per_s();
         // The input `omega` now reads the spin the wheel started at.
-        self.core.settings.inputs.wheel_speed_rad_per_s = model.wheel_speed_rad_per_s();
+        self.core.settings.inputs.wheel_speed_rad_per_s = spin;
         self.core.model = Some(model);
         self.outputs = None;
         self.log(Status::Ok, Category::Events, "initialized; stepping");
-        Ok(match excursion {
+        let mut status = match excursion {
             Some(x) => self.warn_excursion(&x),
             None => Status::Ok,
-        })
+        };
+        // An integrated wheel rolling free at V may start beyond the declared spins (a set
+        // omega was checked against them already).
+        if !declared_spins().contains(spin) {
+            status = self.warn_spin_excursion(spin, "starts at");
+        }
+        Ok(status)
+    }
+
+    /// The wheel spin beyond the declared range of `omega`: logged once per excursion,
+    /// fmi2Warning. The spin is not limited.
+    fn warn_spin_excursion(&self, spin_rad_per_s: f64, what: &str) -> Status {
+        let i = self.core.settings.inputs;
+        let omega = real_variable_named(RealVariable::Omega);
+        self.log(
+            Status::Warning,
+            Category::StatusWarning,
+            &format!(
+                "omegaWheel {what} {spin_rad_per_s} rad/s, outside the declared range of omega {} {} (inputs Td = {} N.m, Tb = {} N.m, Fz = {} N, V = {} m/s); the spin is not limited: the wheel spins on and the outputs follow it, but the unit is not declared for it until the spin comes back within the range",
+                omega.range_text(),
+                omega.unit,
+                i.drive_torque_nm,
+                i.brake_torque_nm,
+                i.load_n,
+                i.speed_m_per_s
+            ),
+        );
+        Status::Warning
     }
 
     /// A contact beyond the validity limits: logged once per excursion, fmi2Warning.
@@ -582,7 +610,7 @@ impl Slave {
                 None => self.rollback = Some(model.clone()),
             }
         }
-        let report = match model.advance_ramp(step_s, &start, &end) {
+        let report = match model.advance_ramp_watching(step_s, &start, &end, &declared_spins()) {
             Ok(report) => report,
             Err(e) => {
                 if let (true, Some(saved)) = (ramped, self.rollback.as_ref()) {
@@ -605,6 +633,9 @@ impl Slave {
             Some(x) => self.warn_excursion(&x),
             None => Status::Ok,
         };
+        if let Some(x) = report.left_spin_range {
+            status = self.warn_spin_excursion(x.spin_rad_per_s, "reached");
+        }
         if untested_step {
             self.log(
                 Status::Warning,
@@ -656,6 +687,16 @@ fn culprits(e: &ContactError) -> String {
 /// [`Inputs`]; None for parameters and outputs.
 fn rate_slot(rates: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
     input_mut(rates, v)
+}
+
+/// The wheel spins the description declares for `omega`: an integrated wheel spinning beyond
+/// them is warned about (once per excursion), not limited.
+fn declared_spins() -> SpinRange {
+    let omega = real_variable_named(RealVariable::Omega);
+    SpinRange {
+        min_rad_per_s: omega.min.unwrap_or(f64::NEG_INFINITY),
+        max_rad_per_s: omega.max.unwrap_or(f64::INFINITY),
+    }
 }
 
 /// The description's entry of a Real variable.

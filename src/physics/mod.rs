@@ -23,7 +23,7 @@ pub use geometry::{Contact, TireParams};
 pub use kinematics::Kinematics;
 pub use model::{
     free_rolling_spin, ContactModel, ContactReport, Excursion, Inputs, LowSpeedDamping,
-    ModelParams, ProfilePoint, Start, StepReport, Stepping,
+    ModelParams, ProfilePoint, SpinExcursion, SpinRange, Start, StepReport, Stepping,
 };
 pub use pressure::PressureShape;
 pub use steady::{SteadySolution, SteadyTotals};

@@ -444,12 +444,50 @@ impl Excursion {
     }
 }
 
+/// The wheel spins a step is watched against (the FMI layer's declared range of `omega`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpinRange {
+    pub min_rad_per_s: f64,
+    pub max_rad_per_s: f64,
+}
+
+impl SpinRange {
+    /// Every spin: a step watched against it reports no spin excursion.
+    pub const UNBOUNDED: SpinRange = SpinRange {
+        min_rad_per_s: f64::NEG_INFINITY,
+        max_rad_per_s: f64::INFINITY,
+    };
+
+    pub fn contains(&self, spin_rad_per_s: f64) -> bool {
+        (self.min_rad_per_s..=self.max_rad_per_s).contains(&spin_rad_per_s)
+    }
+
+    /// How far a spin is outside the range, 0 inside [rad/s].
+    fn overshoot(&self, spin_rad_per_s: f64) -> f64 {
+        (self.min_rad_per_s - spin_rad_per_s)
+            .max(spin_rad_per_s - self.max_rad_per_s)
+            .max(0.0)
+    }
+}
+
+/// A wheel spin that left the range the step was watched against. The spin is not limited.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpinExcursion {
+    /// The spin farthest outside the range in the step [rad/s].
+    pub spin_rad_per_s: f64,
+}
+
 /// What a step met on its way.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepReport {
     /// Set when the contact went beyond the validity limits in this step (once per excursion:
     /// a step that starts beyond them already reports nothing new).
     pub entered_excursion: Option<Excursion>,
+    /// Set when the wheel spin left the watched [`SpinRange`] in this step, once per excursion
+    /// in the same way: a step that starts outside reports nothing new until the spin came
+    /// back inside. Whether it is outside follows from the spin alone, which the model's state
+    /// keeps.
+    pub left_spin_range: Option<SpinExcursion>,
 }
 
 impl StepReport {
@@ -466,6 +504,25 @@ impl StepReport {
             }
         }
         *was_saturated = contact.is_saturated();
+    }
+
+    /// Notes the wheel spin after one substep, given whether the one before was outside.
+    fn note_spin(&mut self, spin_rad_per_s: f64, range: &SpinRange, was_outside: &mut bool) {
+        let outside = !range.contains(spin_rad_per_s);
+        if outside {
+            match &mut self.left_spin_range {
+                Some(seen)
+                    if range.overshoot(spin_rad_per_s) > range.overshoot(seen.spin_rad_per_s) =>
+                {
+                    seen.spin_rad_per_s = spin_rad_per_s
+                }
+                None if !*was_outside => {
+                    self.left_spin_range = Some(SpinExcursion { spin_rad_per_s })
+                }
+                _ => {}
+            }
+        }
+        *was_outside = outside;
     }
 }
 
@@ -491,13 +548,15 @@ pub enum Start {
 /// The scalar results, ISO 8855 signs.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactReport {
-    /// Fx, road on tire; negative when braking [N].
+    /// Fx, road on tire; when braking it opposes the travel: negative braking forward,
+    /// positive braking in reverse [N].
     pub longitudinal_force_n: f64,
     /// |Fx|/Fz, 0 without contact.
     pub friction_coefficient: f64,
-    /// (V − ω·re)/max(|V|, |ω·re|).
+    /// Brake slip s·(V − ω·re)/max(|V|, |ω·re|), s the direction of travel (see
+    /// [`regularised_slip`]): positive when braking, negative when driving, in either direction.
     pub slip: f64,
-    /// The paper's centre slip (V − ω·h)/max(|V|, |ω·h|).
+    /// The paper's centre slip s·(V − ω·h)/max(|V|, |ω·h|), signed like `slip`.
     pub centre_slip: f64,
     pub wheel_speed_rad_per_s: f64,
     pub wheel_acceleration_rad_per_s2: f64,
@@ -529,14 +588,22 @@ pub struct ProfilePoint {
     pub stress_pa: f64,
 }
 
-/// Regularised slip: 0 when both speeds are below 1 mm/s.
+/// Brake slip s·(V − ω·r)/max(|V|, |ω·r|) of a wheel-centre speed V and a rolling speed ω·r,
+/// with s the direction of travel: the sign of V, or of ω·r when V = 0. Positive when braking
+/// (the wheel turns slower than it rolls, in either direction), negative when driving; +1 for a
+/// locked wheel, −1 for a wheel spinning at standstill, between 1 and 2 for one spinning against
+/// its travel. The same for (−V, −ω·r), bit for bit. 0 when both speeds are below 1 mm/s.
 pub fn regularised_slip(speed: f64, rolling_speed: f64) -> f64 {
     let scale = speed.abs().max(rolling_speed.abs());
     if scale < 1e-3 {
-        0.0
-    } else {
-        (speed - rolling_speed) / scale
+        return 0.0;
     }
+    let travel = if speed != 0.0 {
+        speed.signum()
+    } else {
+        rolling_speed.signum()
+    };
+    travel * (speed - rolling_speed) / scale
 }
 
 /// Everything that evolves, with the parameters: what a snapshot must keep. The contact
@@ -739,6 +806,19 @@ impl ContactModel {
         start: &Inputs,
         end: &Inputs,
     ) -> Result<StepReport, ContactError> {
+        self.advance_ramp_watching(dt, start, end, &SpinRange::UNBOUNDED)
+    }
+
+    /// [`ContactModel::advance_ramp`], with the wheel spin watched against `spins` after every
+    /// substep: the report says when it left them ([`StepReport::left_spin_range`]). The spin
+    /// itself is not limited.
+    pub fn advance_ramp_watching(
+        &mut self,
+        dt: f64,
+        start: &Inputs,
+        end: &Inputs,
+        spins: &SpinRange,
+    ) -> Result<StepReport, ContactError> {
         finite("dt", dt)?;
         if dt <= 0.0 {
             return Err(ContactError::OutOfRange {
@@ -754,6 +834,7 @@ impl ContactModel {
         let contact_end = schedule.contact_at_end(&p)?;
         let mut report = StepReport::default();
         let mut was_saturated = self.contact.is_saturated();
+        let mut spin_was_outside = !spins.contains(self.wheel_speed_rad_per_s);
         let mut elapsed = 0.0;
         // Slots crossed with the same held conditions (prescribed wheel): in this advance, and
         // since the inputs last changed.
@@ -914,6 +995,7 @@ impl ContactModel {
                     )
                 }
             };
+            report.note_spin(self.wheel_speed_rad_per_s, spins, &mut spin_was_outside);
             self.contact = contact;
             elapsed += substep;
             slots_crossed += substep * slots_per_s;
@@ -934,6 +1016,7 @@ impl ContactModel {
         if p.wheel.mode == WheelMode::Prescribed {
             self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
         }
+        report.note_spin(self.wheel_speed_rad_per_s, spins, &mut spin_was_outside);
         Ok(report)
     }
 

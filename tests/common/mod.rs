@@ -323,7 +323,8 @@ impl Drop for Instance<'_> {
     }
 }
 
-fn packaged_description() -> &'static str {
+/// The packaged FMU's modelDescription.xml, read once.
+pub fn packaged_description() -> &'static str {
     static XML: std::sync::OnceLock<String> = std::sync::OnceLock::new();
     XML.get_or_init(|| {
         let file = std::fs::File::open(fmu_path()).unwrap();
