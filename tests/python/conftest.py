@@ -34,11 +34,16 @@ def require(*tools):
             pytest.skip(reason)
 
 
-@pytest.fixture(scope="session")
-def fmu_path():
+def fmu_file():
+    """The FMU under test: BRAKE_CONTACT_FMU (what `cargo xtask test` sets), else the packaged one."""
     path = pathlib.Path(os.environ.get("BRAKE_CONTACT_FMU", ROOT / "target" / "fmu" / "BrakeContact.fmu"))
     assert path.exists(), f"{path} is missing: run `cargo xtask fmu`"
     return str(path)
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    return fmu_file()
 
 
 @pytest.fixture(scope="session")

@@ -11,6 +11,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
+from conftest import fmu_file
 from tire_fmu import TireFMU, selector
 
 
@@ -46,7 +47,7 @@ def test_every_parameter_and_input_has_bad_values_to_refuse(fmu_path):
     assert names == expected
 
 
-@pytest.mark.parametrize("case", range(len(table("target/fmu/BrakeContact.fmu"))))
+@pytest.mark.parametrize("case", range(len(table(fmu_file()))))
 def test_bad_value_is_refused_logged_and_nothing_is_lost(fmu_path, case):
     name, value, why = table(fmu_path)[case]
     tire = TireFMU(fmu_path, name="bad-values")
