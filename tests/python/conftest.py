@@ -22,16 +22,28 @@ TOOLS = {
 }
 
 
+def full_run():
+    """Whether this is `cargo xtask test --all`, which skips nothing."""
+    return os.environ.get("BRAKE_CONTACT_TEST_ALL") == "1"
+
+
 def require(*tools):
     """Skips the calling test, with the reason and the install command, when a tool is absent;
-    under `cargo xtask test --all` (BRAKE_CONTACT_NO_SKIP=1) an absent tool fails the test."""
+    under `cargo xtask test --all` an absent tool fails the test."""
     for tool in tools:
         present, what, install = TOOLS[tool]
         if not present():
             reason = f"needs {what}: {install}"
-            if os.environ.get("BRAKE_CONTACT_NO_SKIP") == "1":
+            if full_run():
                 pytest.fail(f"{reason} (--all skips nothing)")
             pytest.skip(reason)
+
+
+def only_in_full_run(why):
+    """Skips the calling test outside `cargo xtask test --all`: for the checks that would
+    take a large part of the default run (`why` says what they cost)."""
+    if not full_run():
+        pytest.skip(f"run by `cargo xtask test --all` only: {why}")
 
 
 def fmu_file():

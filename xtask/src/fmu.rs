@@ -128,21 +128,28 @@ fn pack(description: &Path, binaries: &[(String, PathBuf)], file_stem: &str) -> 
 }
 
 /// The test-only build with `--features panic-probe`, linked exactly like the packaged one
-/// (so that its unwinding is the packaged library's), in its own target directory.
+/// (so that its unwinding is the packaged library's), copied to target/panic-probe/. It
+/// shares the packaged build's target folder, and so its compiled dependencies; cargo puts
+/// the packaged library back in place at the next `package()`.
 pub fn panic_probe_library() -> Result<PathBuf> {
-    let target = root().join("target").join("panic-probe");
-    let status = zigbuild_command(&linux_target())?
-        .args(["--features", "panic-probe", "--target-dir"])
-        .arg(&target)
-        .status()
+    let output = zigbuild_command(&linux_target())?
+        .args([
+            "--features",
+            "panic-probe",
+            "--message-format=json-render-diagnostics",
+        ])
+        .stderr(Stdio::inherit())
+        .output()
         .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
-    if !status.success() {
+    if !output.status.success() {
         return Err("cargo zigbuild of the panic-probe library failed".into());
     }
-    Ok(target
-        .join(HOST_TRIPLE)
-        .join("release")
-        .join("libbrake_contact.so"))
+    let (built, _) = artifacts(&output.stdout, "so")?;
+    let folder = root().join("target").join("panic-probe");
+    std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    let probe = folder.join("libbrake_contact.so");
+    std::fs::copy(&built, &probe).map_err(|e| format!("{}: {e}", probe.display()))?;
+    Ok(probe)
 }
 
 /// The Windows target: the GNU ABI, linked by zig like the Linux build.
@@ -236,7 +243,10 @@ const HOST_TRIPLE: &str = "x86_64-unknown-linux-gnu";
 /// cargo-zigbuild and zig, both from .venv (scripts/requirements/build.txt); returns the tool
 /// and the folder to put in front of PATH so that it finds zig.
 fn zigbuild() -> Result<(PathBuf, PathBuf)> {
-    crate::python::venv(&[crate::python::Packages::Demo, crate::python::Packages::Build])?;
+    crate::python::venv(&[
+        crate::python::Packages::Demo,
+        crate::python::Packages::Build,
+    ])?;
     let bin = crate::python::bin();
     Ok((bin.join("cargo-zigbuild"), bin))
 }

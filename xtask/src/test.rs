@@ -3,7 +3,7 @@
 //! ends with a summary of what ran, what was skipped and why. `--all` (what CI runs) makes
 //! any skip a failure.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
@@ -50,18 +50,27 @@ pub fn command(args: &[String]) -> Result {
         run.phase("cargo test (physics, C ABI, description)", || {
             crate::run(
                 cargo()
-                    .args(["test", "--workspace", "--release"])
+                    .args(["test", "--release", "--workspace", "--exclude", "xtask"])
                     .env("BRAKE_CONTACT_FMU", &fmu)
                     .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe),
             )
         });
+        // In the profile `cargo xtask` itself is built in, which has compiled its dependencies.
+        run.phase("cargo test -p xtask (calibration, CSV corpus)", || {
+            crate::run(cargo().args(["test", "--package", "xtask"]))
+        });
         run.needing("valgrind memcheck", &["valgrind"], || memcheck(&fmu));
         run.needing_nightly_miri();
         let junit = root().join("target").join("pytest.xml");
-        run.phase("pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)", || {
-            pytest(&fmu, &junit, all)
-        });
-        run.skipped_tests = skipped_tests(&junit);
+        run.phase(
+            "pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)",
+            || pytest(&fmu, &junit, all),
+        );
+        if let Some(skipped) = run.phase("pytest's report of what it skipped", || {
+            skipped_tests(&junit)
+        }) {
+            run.skipped_tests = skipped;
+        }
     }
     run.summary()
 }
@@ -107,7 +116,8 @@ impl Run {
     /// which installs it.
     fn needing_nightly_miri(&mut self) {
         let name = "Miri (unit tests and the FFI layer)";
-        let install = "rustup toolchain install nightly --profile minimal --component miri,rust-src";
+        let install =
+            "rustup toolchain install nightly --profile minimal --component miri,rust-src";
         if self.all || has_nightly() {
             self.phase(name, crate::miri);
         } else {
@@ -142,10 +152,7 @@ impl Run {
                     ("skipped", format!(": {why}"))
                 }
             };
-            println!(
-                "  {word} {:>7.1} s  {}{detail}",
-                phase.seconds, phase.name
-            );
+            println!("  {word} {:>7.1} s  {}{detail}", phase.seconds, phase.name);
         }
         let total: f64 = self.phases.iter().map(|p| p.seconds).sum();
         println!("  total   {total:>7.1} s");
@@ -213,29 +220,32 @@ fn memcheck(fmu: &Path) -> Result {
 /// engine finds libtbb.so.12 in .venv/lib (the `tbb` wheel).
 fn pytest(fmu: &Path, junit: &Path, all: bool) -> Result {
     let python = python::venv(&Packages::ALL)?;
-    let library_path = std::env::join_paths(
-        std::iter::once(python::lib()).chain(std::env::split_paths(
-            &std::env::var_os("LD_LIBRARY_PATH").unwrap_or_default(),
-        )),
-    )
+    let library_path = std::env::join_paths(std::iter::once(python::lib()).chain(
+        std::env::split_paths(&std::env::var_os("LD_LIBRARY_PATH").unwrap_or_default()),
+    ))
     .map_err(|e| e.to_string())?;
     let mut cmd = Command::new(python);
     cmd.current_dir(root())
-        .args(["-m", "pytest", "-q", "-rs", "--durations=15", "tests/python"])
+        .args([
+            "-m",
+            "pytest",
+            "-q",
+            "-rs",
+            "--durations=15",
+            "tests/python",
+        ])
         .arg(format!("--junitxml={}", junit.display()))
         .env("BRAKE_CONTACT_FMU", fmu)
         .env("LD_LIBRARY_PATH", library_path);
     if all {
-        cmd.env("BRAKE_CONTACT_NO_SKIP", "1");
+        cmd.env("BRAKE_CONTACT_TEST_ALL", "1");
     }
     run(&mut cmd)
 }
 
 /// The skipped test cases of a JUnit report (pytest's), with their reasons.
-fn skipped_tests(junit: &PathBuf) -> Vec<SkippedTest> {
-    let Ok(xml) = std::fs::read_to_string(junit) else {
-        return Vec::new();
-    };
+fn skipped_tests(junit: &Path) -> Result<Vec<SkippedTest>> {
+    let xml = std::fs::read_to_string(junit).map_err(|e| format!("{}: {e}", junit.display()))?;
     let mut reader = quick_xml::Reader::from_str(&xml);
     let mut case = String::new();
     let mut found = Vec::new();
@@ -260,9 +270,10 @@ fn skipped_tests(junit: &PathBuf) -> Vec<SkippedTest> {
                     _ => {}
                 }
             }
-            Ok(quick_xml::events::Event::Eof) | Err(_) => break,
+            Ok(quick_xml::events::Event::Eof) => break,
+            Err(e) => return Err(format!("{}: {e}", junit.display())),
             _ => {}
         }
     }
-    found
+    Ok(found)
 }
