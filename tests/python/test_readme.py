@@ -1,11 +1,14 @@
-"""Every code block of the README runs as written, from the root of a fresh copy of the
-repository (its tracked files, nothing built, no PYTHONPATH): the Python examples with the
-project's Python, the shell lines with bash. `text` blocks are diagrams, not code.
+"""Every code block of the README and of docs/*.md runs as written: the Python examples with
+the project's Python, the shell lines with bash. `text` blocks are formulas and diagrams, not
+code.
 
-The copy shares what is slow to make and is not the README's business: the Python
-environment (.venv, made by the same xtask), cargo-zigbuild in target/tools, and a cargo
-target directory of its own under target/readme-copy, kept between runs. The one command
-not run is `cargo xtask test`, which is this test suite itself."""
+Under `cargo xtask test --all` they run from the root of a fresh copy of the repository (its
+tracked files, nothing built, no PYTHONPATH), which shares only the Python environment (.venv,
+made by the same xtask) and has a cargo target directory of its own under target/readme-copy,
+kept between runs: the shell lines build everything again there. The default run takes the
+Python blocks in this checkout, on the FMU it packaged, and leaves the shell lines to --all.
+The commands never run are `cargo xtask test` and `cargo xtask test --all`, which are this
+test suite itself."""
 
 import os
 import pathlib
@@ -15,22 +18,73 @@ import subprocess
 
 import pytest
 
+from conftest import full_run, only_in_full_run
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-NOT_RUN = {"cargo xtask test"}
+NOT_RUN = {"cargo xtask test", "cargo xtask test --all"}
+README_MAX_LINES = 200
 
 
-def blocks():
-    text = (ROOT / "README.md").read_text()
-    return [(lang, code) for lang, code in re.findall(r"^```(\w*)\n(.*?)^```", text, re.S | re.M)]
+def documents():
+    """README.md first, then docs/*.md, as paths relative to the root."""
+    return ["README.md"] + sorted(str(p.relative_to(ROOT)) for p in (ROOT / "docs").glob("*.md"))
+
+
+def blocks(document=None):
+    """(document, language, code) of every fenced block, in the documents' order."""
+    found = []
+    for name in [document] if document else documents():
+        text = (ROOT / name).read_text()
+        found += [(name, lang, code) for lang, code in re.findall(r"^```(\w*)\n(.*?)^```", text, re.S | re.M)]
+    return found
+
+
+def python_blocks():
+    """{id: code} of every Python block, the id naming its document and its place there."""
+    counts, found = {}, {}
+    for name, lang, code in blocks():
+        if lang == "python":
+            counts[name] = counts.get(name, 0) + 1
+            found[f"{name}#{counts[name]}"] = code
+    return found
 
 
 def test_every_block_is_python_shell_or_text():
-    kinds = {lang for lang, _ in blocks()}
+    kinds = {lang for _, lang, _ in blocks()}
     assert kinds <= {"python", "sh", "text"}, kinds
-    assert {"python", "sh"} <= kinds
+    assert {"python", "sh"} <= {lang for _, lang, _ in blocks("README.md")}
+
+
+def test_the_readme_is_short():
+    lines = (ROOT / "README.md").read_text().splitlines()
+    assert len(lines) <= README_MAX_LINES, f"README.md has {len(lines)} lines; the depth goes to docs/"
+
+
+def test_nothing_points_outside_the_repository():
+    # The patterns are built here, so that this file does not match them itself. --untracked:
+    # files not committed yet count too (ignored ones, such as target/, do not).
+    patterns = ["../" + "shared", "shared" + "/seed"]
+    done = subprocess.run(["git", "grep", "--untracked", "-n", "-F", *(a for p in patterns for a in ("-e", p))],
+                          cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 1, f"files point to a folder outside the repository:\n{done.stdout}{done.stderr}"
 
 
 @pytest.fixture(scope="module")
+def checkout():
+    """(root, environment) where the blocks run: a fresh copy under --all, else this checkout."""
+    return fresh_copy() if full_run() else (ROOT, user_environment())
+
+
+def user_environment():
+    """A user's shell: none of the variables that `cargo run` (of xtask test) or the test set."""
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("PYTHONPATH", "BRAKE_CONTACT_FMU", "BRAKE_CONTACT_PANIC_PROBE_SO", "CARGO")
+           and not k.startswith(("CARGO_", "RUSTC", "RUSTDOC"))}
+    if "CARGO_HOME" in os.environ:
+        env["CARGO_HOME"] = os.environ["CARGO_HOME"]
+    return env
+
+
 def fresh_copy():
     # A fixed place: cargo keeps its build of the copy there between runs, and xtask finds the
     # repository root at the path it was built from.
@@ -43,14 +97,8 @@ def fresh_copy():
             (copy / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(ROOT / f, copy / f)
     (copy / "target").mkdir()
-    os.symlink(ROOT / "target" / "tools", copy / "target" / "tools")
     os.symlink(ROOT / ".venv", copy / ".venv")
-    # A user's shell: none of the variables that `cargo run` (of xtask test) or the test set.
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("PYTHONPATH", "BRAKE_CONTACT_FMU", "BRAKE_CONTACT_PANIC_PROBE_SO", "CARGO")
-           and not k.startswith(("CARGO_", "RUSTC", "RUSTDOC"))}
-    if "CARGO_HOME" in os.environ:
-        env["CARGO_HOME"] = os.environ["CARGO_HOME"]
+    env = user_environment()
     env["CARGO_TARGET_DIR"] = str(ROOT / "target" / "readme-copy" / "cargo-target")
     # The examples use the packaged FMU: build it the way the README says.
     done = subprocess.run(["cargo", "xtask", "fmu"], cwd=copy, env=env, capture_output=True, text=True)
@@ -58,43 +106,55 @@ def fresh_copy():
     return copy, env
 
 
-def shell_lines():
-    return [line.split("#", 1)[0].strip() for lang, code in blocks() if lang == "sh" for line in code.splitlines()
-            if line.split("#", 1)[0].strip()]
+def shell_lines(document=None):
+    """The shell lines of the blocks (comments dropped), each once, in the documents' order."""
+    lines = []
+    for _, lang, code in blocks(document):
+        if lang == "sh":
+            for line in code.splitlines():
+                line = line.split("#", 1)[0].strip()
+                if line and line not in lines:
+                    lines.append(line)
+    return lines
 
 
 def test_the_shell_lines_are_the_ones_expected():
-    lines = shell_lines()
-    assert lines[:2] == ["cargo xtask demo", "cargo xtask test"], "the README's first two commands"
-    assert any(line.startswith("cargo xtask fit") for line in lines)
+    assert shell_lines("README.md")[:2] == ["cargo xtask demo", "cargo xtask test"], "the README's first two commands"
+    first = blocks("README.md")[0]
+    assert first[1] == "sh" and [line.split("#", 1)[0].strip() for line in first[2].splitlines()] == [
+        "cargo xtask demo", "cargo xtask test"], "the README's first block is the two commands"
+    assert any(line.startswith("cargo xtask fit") for line in shell_lines())
 
 
 @pytest.mark.parametrize("line", [line for line in shell_lines() if line not in NOT_RUN])
-def test_shell_line_runs(fresh_copy, line):
-    copy, env = fresh_copy
+def test_shell_line_runs(checkout, line):
+    only_in_full_run("the shell lines build everything again in a fresh copy (several minutes)")
+    copy, env = checkout
     done = subprocess.run(["bash", "-c", line], cwd=copy, env=env, capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, f"{line}\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
     if line == "cargo xtask demo":
         assert (copy / "out" / "summary.txt").exists()
 
 
-@pytest.mark.parametrize("index", range(sum(1 for lang, _ in blocks() if lang == "python")))
-def test_python_block_runs(fresh_copy, index):
-    copy, env = fresh_copy
-    code = [c for lang, c in blocks() if lang == "python"][index]
+@pytest.mark.parametrize("block", list(python_blocks()))
+def test_python_block_runs(checkout, block):
+    copy, env = checkout
+    code = python_blocks()[block]
     done = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-c", code], cwd=copy, env=env,
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, f"{code}\n{done.stderr[-3000:]}"
 
 
-def test_the_fmpy_example_brakes(fresh_copy):
-    copy, env = fresh_copy
-    code = [c for lang, c in blocks() if lang == "python"][0]
+def test_the_fmpy_example_brakes(checkout):
+    copy, env = checkout
+    code = python_blocks()["README.md#1"]
     code += "\nassert abs(result['Fx'][0]) < 50.0, result['Fx'][0]  # starts at free rolling\n"
     code += "assert result['Fx'][-1] < -500.0, result['Fx'][-1]  # and brakes\n"
-    done = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-c", code], cwd=copy, env=env,
+    done = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-W", "error", "-c", code], cwd=copy, env=env,
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-3000:]
+    # fmpy prints its warnings (a missing input, the unit's log lines) instead of raising them.
+    assert "warning" not in (done.stdout + done.stderr).lower(), done.stdout[-3000:] + done.stderr[-3000:]
 
 
 def table(heading):

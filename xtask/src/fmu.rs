@@ -11,15 +11,35 @@ const MODEL_IDENTIFIER: &str = "BrakeContact";
 /// Builds both platforms' libraries and packages target/fmu/BrakeContact.fmu: the
 /// distributable unit.
 pub fn package() -> Result<PathBuf> {
+    let linux = build_linux()?;
+    let windows = build_windows(&linux.library)?;
+    pack_distributable(&linux, &windows)
+}
+
+/// The Linux library, and the build script's output folder with the generated description.
+pub struct LinuxLibrary {
+    pub library: PathBuf,
+    out_dir: PathBuf,
+}
+
+/// binaries/linux64: the library for glibc GLIBC_BASELINE, by cargo-zigbuild.
+pub fn build_linux() -> Result<LinuxLibrary> {
     let (library, out_dir) = build()?;
-    let windows_library = build_windows(&library)?;
+    Ok(LinuxLibrary { library, out_dir })
+}
+
+/// target/fmu/BrakeContact.fmu from both platforms' libraries.
+pub fn pack_distributable(linux: &LinuxLibrary, windows_library: &Path) -> Result<PathBuf> {
     pack(
-        &out_dir.join("modelDescription.xml"),
+        &linux.out_dir.join("modelDescription.xml"),
         &[
-            (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library),
+            (
+                format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+                linux.library.clone(),
+            ),
             (
                 format!("binaries/win64/{MODEL_IDENTIFIER}.dll"),
-                windows_library,
+                windows_library.to_path_buf(),
             ),
         ],
         MODEL_IDENTIFIER,
@@ -108,7 +128,11 @@ fn pack(description: &Path, binaries: &[(String, PathBuf)], file_stem: &str) -> 
     let index = target.join("index.html");
     let xml = std::fs::read_to_string(description)
         .map_err(|e| format!("{}: {e}", description.display()))?;
-    std::fs::write(&index, crate::docs::index_html(&xml)?)
+    let platforms: Vec<&str> = binaries
+        .iter()
+        .filter_map(|(name, _)| name.split('/').nth(1))
+        .collect();
+    std::fs::write(&index, crate::docs::index_html(&xml, &platforms)?)
         .map_err(|e| format!("{}: {e}", index.display()))?;
     let icon = target.join("model.png");
     crate::docs::model_png(&icon)?;
@@ -188,13 +212,18 @@ fn exported_symbols(library: &Path) -> Result<Vec<String>> {
 
 /// binaries/win64: the same crate for x86_64-pc-windows-gnu with cargo-zigbuild; returns the
 /// DLL's path. zig's linker does not take rustc's export list for this target, so the DLL gets
-/// a module-definition file naming what the Linux library exports, the 34 fmi2 functions.
-fn build_windows(linux_library: &Path) -> Result<PathBuf> {
+/// a module-definition file naming what the Linux library exports, the 34 fmi2 functions. It
+/// builds in a target folder of its own (`windows/` in cargo's), so that it can run beside the
+/// other builds: on a fresh machine zig first compiles the MinGW C runtime, on one core.
+pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {
     ensure_rust_target(WINDOWS_TRIPLE)?;
     let exports = exported_symbols(linux_library)?;
-    let def = root()
-        .join("target")
-        .join(format!("{MODEL_IDENTIFIER}.def"));
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+        .join("windows");
+    std::fs::create_dir_all(&target_dir).map_err(|e| format!("{}: {e}", target_dir.display()))?;
+    let def = target_dir.join(format!("{MODEL_IDENTIFIER}.def"));
     let text = format!(
         "LIBRARY {MODEL_IDENTIFIER}\nEXPORTS\n{}\n",
         exports
@@ -204,25 +233,23 @@ fn build_windows(linux_library: &Path) -> Result<PathBuf> {
             .join("\n")
     );
     std::fs::write(&def, text).map_err(|e| format!("{}: {e}", def.display()))?;
-    let status = zigbuild_command(WINDOWS_TRIPLE)?
+    let output = zigbuild_command(WINDOWS_TRIPLE)?
+        .arg("--target-dir")
+        .arg(&target_dir)
+        .arg("--message-format=json-render-diagnostics")
         .env(
             "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS",
             format!("-C link-arg={}", def.display()),
         )
-        .status()
+        .stderr(Stdio::inherit())
+        .output()
         .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
-    if !status.success() {
+    if !output.status.success() {
         return Err(format!(
             "cargo zigbuild of the FMU library for {WINDOWS_TRIPLE} failed"
         ));
     }
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"));
-    Ok(target_dir
-        .join(WINDOWS_TRIPLE)
-        .join("release")
-        .join("brake_contact.dll"))
+    Ok(artifacts(&output.stdout, "dll")?.0)
 }
 
 /// PATH with `first` in front (zig comes from the venv).

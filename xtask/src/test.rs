@@ -38,34 +38,58 @@ pub fn command(args: &[String]) -> Result {
     };
     let mut run = Run {
         all,
+        started: Instant::now(),
         phases: Vec::new(),
         skipped_tests: Vec::new(),
     };
-    let packaged = run.phase("package the FMU (both platforms)", || {
+    let linux = run.phase("Python packages, the Linux library", || {
         python::venv(&Packages::ALL)?;
-        fmu::package()
+        fmu::build_linux()
     });
+    let Some(linux) = linux else {
+        return run.summary();
+    };
+    // The Windows library builds beside the next three phases: on a fresh machine zig spends
+    // two minutes on one core compiling the MinGW C runtime.
+    let windows = {
+        let library = linux.library.clone();
+        std::thread::spawn(move || {
+            let start = Instant::now();
+            (fmu::build_windows(&library), start.elapsed().as_secs_f64())
+        })
+    };
     let probe = run.phase("panic-probe library", fmu::panic_probe_library);
+    run.phase("compile the Rust tests", || {
+        crate::run(cargo().args(RUST_TESTS).arg("--no-run"))?;
+        crate::run(cargo().args(XTASK_TESTS).arg("--no-run"))
+    });
+    let (windows, seconds) = windows
+        .join()
+        .map_err(|_| "the Windows build panicked".to_string())?;
+    let windows = run.record("Windows library (beside the three above)", seconds, windows);
+    let packaged = windows.and_then(|windows| {
+        run.phase("package the FMU (both platforms)", || {
+            fmu::pack_distributable(&linux, &windows)
+        })
+    });
     if let (Some(fmu), Some(probe)) = (packaged, probe) {
         run.phase("cargo test (physics, C ABI, description)", || {
             crate::run(
                 cargo()
-                    .args(["test", "--release", "--workspace", "--exclude", "xtask"])
+                    .args(RUST_TESTS)
                     .env("BRAKE_CONTACT_FMU", &fmu)
                     .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe),
             )
         });
-        // In the profile `cargo xtask` itself is built in, which has compiled its dependencies.
         run.phase("cargo test -p xtask (calibration, CSV corpus)", || {
-            crate::run(cargo().args(["test", "--package", "xtask"]))
+            crate::run(cargo().args(XTASK_TESTS))
         });
         run.needing("valgrind memcheck", &["valgrind"], || memcheck(&fmu));
         run.needing_nightly_miri();
         let junit = root().join("target").join("pytest.xml");
-        run.phase(
-            "pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)",
-            || pytest(&fmu, &junit, all),
-        );
+        run.phase("pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)", || {
+            pytest(&fmu, &junit, all)
+        });
         if let Some(skipped) = run.phase("pytest's report of what it skipped", || {
             skipped_tests(&junit)
         }) {
@@ -75,8 +99,15 @@ pub fn command(args: &[String]) -> Result {
     run.summary()
 }
 
+/// The crate's tests and benchmarks' harnesses, optimized like the packaged library.
+const RUST_TESTS: [&str; 5] = ["test", "--release", "--workspace", "--exclude", "xtask"];
+/// xtask's own tests, in the profile `cargo xtask` itself is built in, which has compiled
+/// their dependencies.
+const XTASK_TESTS: [&str; 3] = ["test", "--package", "xtask"];
+
 struct Run {
     all: bool,
+    started: Instant,
     phases: Vec<Phase>,
     skipped_tests: Vec<SkippedTest>,
 }
@@ -87,13 +118,18 @@ impl Run {
         eprintln!("xtask test: {name}");
         let start = Instant::now();
         let result = body();
+        self.record(name, start.elapsed().as_secs_f64(), result)
+    }
+
+    /// Notes a phase that took `seconds`; its value when it passed.
+    fn record<T>(&mut self, name: &'static str, seconds: f64, result: Result<T>) -> Option<T> {
         let (outcome, value) = match result {
             Ok(v) => (Outcome::Passed, Some(v)),
             Err(e) => (Outcome::Failed(e), None),
         };
         self.phases.push(Phase {
             name,
-            seconds: start.elapsed().as_secs_f64(),
+            seconds,
             outcome,
         });
         value
@@ -154,8 +190,10 @@ impl Run {
             };
             println!("  {word} {:>7.1} s  {}{detail}", phase.seconds, phase.name);
         }
-        let total: f64 = self.phases.iter().map(|p| p.seconds).sum();
-        println!("  total   {total:>7.1} s");
+        println!(
+            "  total   {:>7.1} s  (wall clock, from the first phase)",
+            self.started.elapsed().as_secs_f64()
+        );
         if !self.skipped_tests.is_empty() {
             println!("  pytest skipped {} test(s):", self.skipped_tests.len());
             for t in &self.skipped_tests {
