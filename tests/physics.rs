@@ -50,7 +50,7 @@ fn table3_deflections_and_contact_lengths() {
     }
 }
 
-/// model.md §8: Fx = −μ0·Fz·(1 − (1 − θσ)³), θ = 2·Kx·wc·a²/(3·μ0·Fz), σ = (V − ω·re)/(ω·re).
+/// The classic brush in closed form: Fx = −μ0·Fz·(1 − (1 − θσ)³), θ = 2·Kx·wc·a²/(3·μ0·Fz), σ = (V − ω·re)/(ω·re).
 fn brush_closed_form(p: &ModelParams, c: &Contact, sigma: f64) -> f64 {
     let mu0 = p.friction.static_coefficient;
     let theta = 2.0 * p.tread_stiffness_n_per_m3 * c.width_m * c.half_length_m.powi(2)
@@ -498,7 +498,7 @@ fn low_speed_damping_leaves_the_steady_state_alone() {
 
 #[test]
 fn a_load_change_keeps_the_tread_where_it_is() {
-    // model.md §7: at standstill (nothing moves), a new load changes the contact under a tread
+    // At standstill (nothing moves), a new load changes the contact under a tread
     // that keeps its deformation at each x; what leaves the contact is unloaded, what enters is
     // fresh, and the stress stays within the new friction limit.
     let (p, base) = table6();

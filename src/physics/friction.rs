@@ -1,4 +1,4 @@
-//! Friction against sliding speed (Eq. 15 and the exponential law model.md §5 allows).
+//! Friction against sliding speed (Eq. 15 and the exponential law; docs/model.md, The tread element).
 
 use super::math;
 

@@ -245,7 +245,7 @@ pub fn deflection_with_gradient(
     (q + root, gradient)
 }
 
-/// re = a / atan(a/h): the radius at which a sticking tread carries no net force (model.md §4).
+/// re = a / atan(a/h): the radius at which a sticking tread carries no net force (Eq. 9).
 pub fn free_rolling_radius(half_length_m: f64, loaded_radius_m: f64) -> f64 {
     let r = half_length_m / loaded_radius_m;
     if r < 1e-4 {

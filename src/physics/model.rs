@@ -126,7 +126,7 @@ const SUBSTEPS_PER_RADIAN: f64 = 5.0;
 const MIN_TRANSIT_S: f64 = 1e-6;
 
 impl Default for ModelParams {
-    /// The paper's Table 6 example on the 145 R 13, Kx from model.md §4.
+    /// The paper's Table 6 example on the 145 R 13, Kx as docs/model.md, The choices the paper leaves open, sets it.
     fn default() -> Self {
         ModelParams {
             tire: TireParams::default(),
@@ -169,7 +169,7 @@ fn non_negative(quantity: &'static str, value: f64) -> Result<(), ContactError> 
 }
 
 impl ModelParams {
-    /// Checks that every constant means something and that the geometry exists (model.md §1).
+    /// Checks that every constant means something and that the geometry exists (docs/model.md, Geometry).
     pub fn validate(&self) -> Result<(), ContactError> {
         let t = &self.tire;
         positive("tire.R0", t.free_radius_m)?;

@@ -5,7 +5,7 @@
 pub enum PressureShape {
     /// p = pmax·(1 − x²/a²), pmax = 3·Fz/(2·lc·wc) (Eq. 17–18).
     Parabolic,
-    /// The parabola clipped at a limit, lengthened so that it still carries Fz (model.md §2).
+    /// The parabola clipped at a limit, lengthened so that it still carries Fz (docs/model.md, Pressure).
     Limited { limit_pa: f64 },
 }
 

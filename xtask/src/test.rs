@@ -87,9 +87,10 @@ pub fn command(args: &[String]) -> Result {
         run.needing("valgrind memcheck", &["valgrind"], || memcheck(&fmu));
         run.needing_nightly_miri();
         let junit = root().join("target").join("pytest.xml");
-        run.phase("pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)", || {
-            pytest(&fmu, &junit, all)
-        });
+        run.phase(
+            "pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)",
+            || pytest(&fmu, &junit, all),
+        );
         if let Some(skipped) = run.phase("pytest's report of what it skipped", || {
             skipped_tests(&junit)
         }) {

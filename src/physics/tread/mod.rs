@@ -1,5 +1,5 @@
 //! Tread elements: material points of the tread that cross the contact, stick, slide and
-//! stick again (model.md §4, §5, §7).
+//! stick again (docs/model.md, The tread element).
 //!
 //! Everything here is written in the travel frame, where the wheel spins at ω ≥ 0 and the
 //! leading edge is ξ = +1; [`super::model`] mirrors the physical quantities into it.
@@ -159,7 +159,7 @@ impl TreadElement {
     /// One substep of `dt` with slip speed Vslip = V − V1 (averaged over it) and the pressure
     /// at its end.
     ///
-    /// A return mapping (model.md §5, §7): the stuck update comes first, and the element
+    /// A return mapping (docs/model.md, The tread element): the stuck update comes first, and the element
     /// slides only where that trial deformation exceeds what friction can hold. A stuck tip
     /// holds up to the static limit μ(0)·p; a sliding one up to μ(Vs)·p, with Vs from Eq. 19
     /// relaxing toward the ground's drag along the slide. Where the trial stays within that
@@ -215,7 +215,7 @@ impl TreadElement {
                 return;
             }
         }
-        // Stuck, or stuck again (model.md §7): the tip keeps the trial deformation.
+        // Stuck, or stuck again: the tip keeps the trial deformation.
         self.slide_direction = 0.0;
         self.sliding_speed_m_per_s = 0.0;
         self.deformation_m = trial;
@@ -543,7 +543,7 @@ impl TreadState {
     }
 
     /// Recomputes the node positions when the contact changed, and moves the tread onto the
-    /// new contact by physical position (model.md §7): a slot keeps the deformation that the
+    /// new contact by physical position (docs/model.md, The tread element): a slot keeps the deformation that the
     /// tread had at its x, slots beyond the old contact get fresh tread, and tread beyond the
     /// new contact is unloaded. Then every stress is bounded by the new pressure: this is the
     /// one place where the contact under the tread changes.
