@@ -307,6 +307,49 @@ impl Fit {
         self.rms_deflection_m <= RMS_LIMIT_M
     }
 
+    /// The parameter set that `NAME.ssv` and `NAME.txt` carry.
+    pub fn parameter_set(&self) -> ParameterSet {
+        ParameterSet {
+            tool: "cargo xtask fit",
+            entries: self
+                .parameters()
+                .into_iter()
+                .map(|(variable, value, unit)| Parameter::Real(variable, value, unit))
+                .collect(),
+        }
+    }
+}
+
+/// One value of a parameter set, by its FMU variable name, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Parameter {
+    /// (variable, value, unit)
+    Real(&'static str, f64, &'static str),
+    Integer(&'static str, i32),
+}
+
+/// Parameters as `cargo xtask fit` and `cargo xtask fit-friction` write them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParameterSet {
+    /// The command that made it, for the listing's header.
+    pub tool: &'static str,
+    pub entries: Vec<Parameter>,
+}
+
+/// The SI base units of the units a parameter set may use.
+const BASE_UNITS: [(&str, &str); 9] = [
+    ("m", r#"m="1""#),
+    ("m2/N", r#"kg="-1" m="1" s="2""#),
+    ("1/m", r#"m="-1""#),
+    ("Pa", r#"kg="1" m="-1" s="-2""#),
+    ("1", ""),
+    ("N/m3", r#"kg="1" m="-2" s="-2""#),
+    ("s/m", r#"m="-1" s="1""#),
+    ("m/s", r#"m="1" s="-1""#),
+    ("1/Pa", r#"kg="-1" m="1" s="2""#),
+];
+
+impl ParameterSet {
     /// The parameter set in the SSP 1.0 parameter-values format.
     pub fn ssv(&self, name: &str) -> String {
         let mut s = String::new();
@@ -316,21 +359,28 @@ impl Fit {
             r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="{name}">"#
         );
         let _ = writeln!(s, "  <ssv:Parameters>");
-        for (variable, value, unit) in self.parameters() {
-            let _ = writeln!(
-                s,
-                r#"    <ssv:Parameter name="{variable}"><ssv:Real value="{value:e}" unit="{unit}"/></ssv:Parameter>"#
-            );
+        for entry in &self.entries {
+            let _ = match entry {
+                Parameter::Real(variable, value, unit) => writeln!(
+                    s,
+                    r#"    <ssv:Parameter name="{variable}"><ssv:Real value="{value:e}" unit="{unit}"/></ssv:Parameter>"#
+                ),
+                Parameter::Integer(variable, value) => writeln!(
+                    s,
+                    r#"    <ssv:Parameter name="{variable}"><ssv:Integer value="{value}"/></ssv:Parameter>"#
+                ),
+            };
         }
         let _ = writeln!(s, "  </ssv:Parameters>");
         let _ = writeln!(s, "  <ssv:Units>");
-        for (unit, base) in [
-            ("m", r#"m="1""#),
-            ("m2/N", r#"kg="-1" m="1" s="2""#),
-            ("1/m", r#"m="-1""#),
-            ("Pa", r#"kg="1" m="-1" s="-2""#),
-            ("1", ""),
-        ] {
+        let used = |unit: &str| {
+            unit == "1"
+                || self
+                    .entries
+                    .iter()
+                    .any(|e| matches!(e, Parameter::Real(_, _, u) if *u == unit))
+        };
+        for (unit, base) in BASE_UNITS.iter().filter(|(unit, _)| used(unit)) {
             let _ = writeln!(
                 s,
                 r#"    <ssc:Unit name="{unit}"><ssc:BaseUnit {base}/></ssc:Unit>"#
@@ -343,22 +393,27 @@ impl Fit {
 
     /// `name = value` lines, for fmpy's start_values.
     pub fn listing(&self, name: &str) -> String {
-        let mut s = format!("# {name}: fitted by `cargo xtask fit`; SI units\n");
-        for (variable, value, unit) in self.parameters() {
-            let _ = writeln!(s, "{variable} = {value:e}  # {unit}");
+        let mut s = format!("# {name}: fitted by `{}`; SI units\n", self.tool);
+        for entry in &self.entries {
+            let _ = match entry {
+                Parameter::Real(variable, value, unit) => {
+                    writeln!(s, "{variable} = {value:e}  # {unit}")
+                }
+                Parameter::Integer(variable, value) => writeln!(s, "{variable} = {value}"),
+            };
         }
         s
     }
 }
 
 /// Writes `<name>.ssv` and `<name>.txt` into `dir`, both or neither.
-pub fn write_parameter_files(fit: &Fit, dir: &Path, name: &str) -> Result<[PathBuf; 2]> {
+pub fn write_parameter_files(set: &ParameterSet, dir: &Path, name: &str) -> Result<[PathBuf; 2]> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let targets = [
         dir.join(format!("{name}.ssv")),
         dir.join(format!("{name}.txt")),
     ];
-    let contents = [fit.ssv(name), fit.listing(name)];
+    let contents = [set.ssv(name), set.listing(name)];
     let partials: Vec<PathBuf> = targets
         .iter()
         .map(|t| PathBuf::from(format!("{}.partial", t.display())))
@@ -408,14 +463,13 @@ pub fn write_parameter_files(fit: &Fit, dir: &Path, name: &str) -> Result<[PathB
     outcome.map(|()| targets)
 }
 
-/// Fits every preset of `data/presets.csv` and writes its files into `dir` (for the FMU's
-/// resources/). A preset whose data the model cannot describe is an error.
-pub fn write_presets(dir: &Path) -> Result<Vec<PathBuf>> {
+/// The presets of `data/presets.csv`: (name, fit of its measurements), each checked.
+pub fn presets() -> Result<Vec<(String, Fit)>> {
     let data = crate::root().join("data");
     let manifest = data.join("presets.csv");
     let mut reader =
         csv::Reader::from_path(&manifest).map_err(|e| format!("{}: {e}", manifest.display()))?;
-    let mut written = Vec::new();
+    let mut presets = Vec::new();
     for (n, record) in reader.records().enumerate() {
         let record = record.map_err(|e| format!("{}: line {}: {e}", manifest.display(), n + 2))?;
         let field = |i: usize| {
@@ -435,7 +489,17 @@ pub fn write_presets(dir: &Path) -> Result<Vec<PathBuf>> {
                 fit.rms_deflection_m * 1e3
             ));
         }
-        written.extend(write_parameter_files(&fit, dir, name)?);
+        presets.push((name.to_string(), fit));
+    }
+    Ok(presets)
+}
+
+/// Fits every preset of `data/presets.csv` and writes its files into `dir` (for the FMU's
+/// resources/). A preset whose data the model cannot describe is an error.
+pub fn write_presets(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    for (name, fit) in presets()? {
+        written.extend(write_parameter_files(&fit.parameter_set(), dir, &name)?);
     }
     Ok(written)
 }
@@ -522,7 +586,7 @@ pub fn command(args: &[String]) -> Result {
             worst.join(", ")
         ));
     }
-    let [ssv, txt] = write_parameter_files(&fit, &out, &name)?;
+    let [ssv, txt] = write_parameter_files(&fit.parameter_set(), &out, &name)?;
     eprintln!("xtask: wrote {} and {}", ssv.display(), txt.display());
     Ok(())
 }
@@ -702,7 +766,7 @@ mod tests {
     fn parameter_files_are_written_together() {
         let f = fit(&data("table3_155R13.csv"), 0.292, 0.0).unwrap();
         let dir = std::env::temp_dir().join(format!("fit-test-{}", std::process::id()));
-        let [ssv, txt] = write_parameter_files(&f, &dir, "t3").unwrap();
+        let [ssv, txt] = write_parameter_files(&f.parameter_set(), &dir, "t3").unwrap();
         let xml = std::fs::read_to_string(ssv).unwrap();
         assert!(xml.contains(r#"<ssv:Parameter name="tire.C1"><ssv:Real value="#));
         let list = std::fs::read_to_string(txt).unwrap();
@@ -723,7 +787,7 @@ mod tests {
         // An older .ssv is there, and the .txt cannot be written: its name is a folder in use.
         std::fs::write(dir.join("t.ssv"), "older").unwrap();
         std::fs::create_dir_all(dir.join("t.txt").join("occupied")).unwrap();
-        let e = write_parameter_files(&fit, &dir, "t").unwrap_err();
+        let e = write_parameter_files(&fit.parameter_set(), &dir, "t").unwrap_err();
         assert!(e.contains("nothing was written"), "{e}");
         assert_eq!(std::fs::read_to_string(dir.join("t.ssv")).unwrap(), "older");
         let left: Vec<_> = std::fs::read_dir(&dir)
@@ -736,7 +800,7 @@ mod tests {
         );
         // With the way clear, both are written.
         std::fs::remove_dir_all(dir.join("t.txt")).unwrap();
-        write_parameter_files(&fit, &dir, "t").unwrap();
+        write_parameter_files(&fit.parameter_set(), &dir, "t").unwrap();
         assert!(std::fs::read_to_string(dir.join("t.ssv"))
             .unwrap()
             .contains("tire.C1"));

@@ -34,6 +34,35 @@ fn unit_factor(column: &str, unit: &str) -> Option<f64> {
     })
 }
 
+/// A header field `name [unit]`: the lower-case name and the unit; `example` shows the form.
+pub fn name_and_unit<'a>(field: &'a str, example: &str) -> Result<(String, &'a str), String> {
+    match (field.find('['), field.find(']')) {
+        (Some(open), Some(close)) if close > open => Ok((
+            field[..open].trim().to_lowercase(),
+            field[open + 1..close].trim(),
+        )),
+        _ => Err(format!(
+            "line 1: column {field:?} has no unit; write it as \"name [unit]\", e.g. \"{example}\""
+        )),
+    }
+}
+
+/// A record's field `index` (the `column` of `line`), as its text and its number.
+pub fn number<'r>(
+    record: &'r csv::StringRecord,
+    index: usize,
+    column: &str,
+    line: usize,
+) -> Result<(&'r str, f64), String> {
+    let raw = record
+        .get(index)
+        .ok_or_else(|| format!("line {line}: missing the {column} value"))?;
+    let x = raw
+        .parse()
+        .map_err(|_| format!("line {line}: {column} value {raw:?} is not a number"))?;
+    Ok((raw, x))
+}
+
 pub fn parse_csv(text: &str) -> Result<Vec<Row>, String> {
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(true)
@@ -46,10 +75,7 @@ pub fn parse_csv(text: &str) -> Result<Vec<Row>, String> {
     let mut index = [usize::MAX; 5];
     let mut factor = [0.0; 5];
     for (i, field) in header.iter().enumerate() {
-        let (name, unit) = match (field.find('['), field.find(']')) {
-            (Some(open), Some(close)) if close > open => (field[..open].trim().to_lowercase(), field[open + 1..close].trim()),
-            _ => return Err(format!("line 1: column {field:?} has no unit; write it as \"name [unit]\", e.g. \"load [N]\"")),
-        };
+        let (name, unit) = name_and_unit(field, "load [N]")?;
         let Some(k) = COLUMNS
             .iter()
             .position(|(_, keys)| keys.iter().any(|key| name.starts_with(key)))
@@ -71,15 +97,7 @@ pub fn parse_csv(text: &str) -> Result<Vec<Row>, String> {
         let record = record.map_err(|e| format!("line {line}: {e}"))?;
         let mut v = [0.0; 5];
         for k in 0..5 {
-            let raw = record
-                .get(index[k])
-                .ok_or_else(|| format!("line {line}: missing the {} value", COLUMNS[k].0))?;
-            let x: f64 = raw.parse().map_err(|_| {
-                format!(
-                    "line {line}: {} value {raw:?} is not a number",
-                    COLUMNS[k].0
-                )
-            })?;
+            let (raw, x) = number(&record, index[k], COLUMNS[k].0, line)?;
             if !(x.is_finite() && x > 0.0) {
                 return Err(format!(
                     "line {line}: {} value {raw:?} must be positive",

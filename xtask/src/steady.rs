@@ -9,6 +9,26 @@ use serde_json::json;
 
 use crate::Result;
 
+/// Sets a parameter or input by its model-description name from its text (a number; `1` or
+/// `true` for a Boolean).
+pub fn set_variable(settings: &mut Settings, name: &str, value: &str) -> Result {
+    let number = || value.parse::<f64>().map_err(|e| format!("{value:?}: {e}"));
+    if let Some(info) = REAL_VARIABLES.iter().find(|v| v.name == name) {
+        *settings
+            .real_mut(info.variable)
+            .ok_or_else(|| format!("{name} is an output"))? = number()?;
+    } else if let Some(info) = INTEGER_VARIABLES.iter().find(|v| v.name == name) {
+        settings.set_integer(info.variable, number()? as i32)?;
+    } else if let Some(info) = BOOLEAN_VARIABLES.iter().find(|v| v.name == name) {
+        *settings.boolean_mut(info.variable) = matches!(value, "1" | "true");
+    } else {
+        return Err(format!(
+            "{name:?} is not a variable of the model description"
+        ));
+    }
+    Ok(())
+}
+
 pub fn print(args: &[String]) -> Result {
     let mut settings = Settings::from_start_values();
     let mut intervals = None;
@@ -20,20 +40,7 @@ pub fn print(args: &[String]) -> Result {
             intervals = Some(value.parse::<usize>().map_err(|e| format!("{arg}: {e}"))?);
             continue;
         }
-        let number = || value.parse::<f64>().map_err(|e| format!("{arg}: {e}"));
-        if let Some(info) = REAL_VARIABLES.iter().find(|v| v.name == name) {
-            *settings
-                .real_mut(info.variable)
-                .ok_or_else(|| format!("{name} is an output"))? = number()?;
-        } else if let Some(info) = INTEGER_VARIABLES.iter().find(|v| v.name == name) {
-            settings.set_integer(info.variable, number()? as i32)?;
-        } else if let Some(info) = BOOLEAN_VARIABLES.iter().find(|v| v.name == name) {
-            *settings.boolean_mut(info.variable) = matches!(value, "1" | "true");
-        } else {
-            return Err(format!(
-                "{name:?} is not a variable of the model description"
-            ));
-        }
+        set_variable(&mut settings, name, value).map_err(|e| format!("{arg}: {e}"))?;
     }
     let params = settings.model_params();
     let n = intervals.unwrap_or(params.element_count);
