@@ -61,6 +61,9 @@
     <Unit name="1/m">
       <BaseUnit m="-1"/>
     </Unit>
+    <Unit name="1/Pa">
+      <BaseUnit kg="-1" m="1" s="2"/>
+    </Unit>
     <Unit name="N/m3">
       <BaseUnit kg="1" m="-2" s="-2"/>
     </Unit>
@@ -1246,6 +1249,10 @@
     <!-- 291 -->
     <ScalarVariable name="Td" valueReference="25" causality="input" variability="continuous" description="Drive torque on the wheel, signed (&gt; 0 drives forward): traction control, engine braking, a driven axle">
       <Real unit="N.m" min="-1e6" max="1e6" start="0"/>
+    </ScalarVariable>
+    <!-- 292 -->
+    <ScalarVariable name="friction.pressureSensitivity" valueReference="19" causality="parameter" variability="tunable" initial="exact" description="kp: the friction law is multiplied by 1/(1 + kp*pm), pm = Fz/(lc*wc) the contact's mean pressure, so that friction falls as the pressure rises, as rubber's does (0: off, the paper's model); not in the paper">
+      <Real unit="1/Pa" min="0" max="1e-3" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -58,6 +58,7 @@ pub fn input_mut(inputs: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
         | FrictionMuK
         | FrictionBeta
         | FrictionVS
+        | FrictionPressureSensitivity
         | WheelJ
         | TreadLowSpeedDamping
         | TreadDampingFadeSpeed
@@ -142,6 +143,7 @@ impl Settings {
             FrictionMuK => &mut self.friction.kinetic_coefficient,
             FrictionBeta => &mut self.friction.speed_decay_s_per_m,
             FrictionVS => &mut self.friction.stribeck_speed_m_per_s,
+            FrictionPressureSensitivity => &mut self.friction.pressure_sensitivity_per_pa,
             WheelJ => &mut self.wheel_inertia_kg_m2,
             TreadLowSpeedDamping => &mut self.damping.time_s,
             TreadDampingFadeSpeed => &mut self.damping.fade_speed_m_per_s,

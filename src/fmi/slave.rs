@@ -119,6 +119,7 @@ impl Outputs {
             | FrictionScale
             | FrictionBeta
             | FrictionVS
+            | FrictionPressureSensitivity
             | WheelJ
             | TreadLowSpeedDamping
             | TreadDampingFadeSpeed

@@ -19,7 +19,8 @@ use super::state::MachineState;
 use crate::physics::{ContactModel, Inputs};
 
 pub const MAGIC: &[u8; 4] = b"BCST";
-pub const FORMAT_VERSION: u32 = 3;
+/// 4: FrictionParams carries friction.pressureSensitivity (states of version 3 are refused).
+pub const FORMAT_VERSION: u32 = 4;
 const HEADER_LEN: usize = 4 + 4 + 38 + 8;
 
 /// Everything that makes an instance continue the way it would have: the state machine,
@@ -173,7 +174,8 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     // model is built, so that it is built from declared values only.
     if let Some(m) = &wire.model {
         let settings = wire.settings;
-        if m.params.on_road(&settings.inputs) != settings.model_params() {
+        let expected = settings.model_params();
+        if m.params.on_road(&settings.inputs) != expected.on_road(&settings.inputs) {
             return Err(
                 "inconsistent state: the contact model's parameters are not the settings'".into(),
             );
@@ -196,4 +198,23 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         input_rates: wire.input_rates,
         model,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A state of the format before friction.pressureSensitivity (version 3) is refused, and
+    /// the reason names both versions.
+    #[test]
+    fn older_formats_are_refused_with_the_reason() {
+        let mut bytes = serialize(&Snapshot::at_start());
+        assert!(deserialize(&bytes).is_ok());
+        bytes[4..8].copy_from_slice(&3u32.to_le_bytes());
+        let n = bytes.len();
+        let crc = crc32fast::hash(&bytes[..n - 4]);
+        bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
+        let e = deserialize(&bytes).unwrap_err();
+        assert_eq!(e, "state format version 3; this FMU reads version 4");
+    }
 }

@@ -23,8 +23,12 @@ pub struct FrictionParams {
     pub speed_decay_s_per_m: f64,
     /// vS of the exponential law [m/s].
     pub stribeck_speed_m_per_s: f64,
-    /// Road condition: multiplies the whole law (1 dry, about 0.6 wet, 0.2 snow).
+    /// Road condition: multiplies the whole law (1 dry, about 0.6 wet, 0.2 snow). In use,
+    /// also the contact-pressure factor of [`FrictionParams::pressure_factor`].
     pub road_scale: f64,
+    /// kp: the law is multiplied by 1/(1 + kp·pm), pm the contact's mean pressure, so that
+    /// friction falls as the pressure rises, as rubber's does (not in the paper; 0: off) [1/Pa].
+    pub pressure_sensitivity_per_pa: f64,
 }
 
 impl Default for FrictionParams {
@@ -38,11 +42,23 @@ impl Default for FrictionParams {
             speed_decay_s_per_m: 0.005,
             stribeck_speed_m_per_s: 10.0,
             road_scale: 1.0,
+            pressure_sensitivity_per_pa: 0.0,
         }
     }
 }
 
 impl FrictionParams {
+    /// 1/(1 + kp·pm) at a contact's mean pressure pm; exactly 1 when kp = 0.
+    #[inline]
+    pub fn pressure_factor(&self, mean_pressure_pa: f64) -> f64 {
+        let k = self.pressure_sensitivity_per_pa;
+        if k == 0.0 {
+            1.0
+        } else {
+            1.0 / (1.0 + k * mean_pressure_pa.max(0.0))
+        }
+    }
+
     /// Available friction μ(Vs) at a sliding speed magnitude.
     #[inline]
     pub fn coefficient(&self, sliding_speed_m_per_s: f64) -> f64 {

@@ -196,6 +196,10 @@ impl ModelParams {
         non_negative("friction.muK", f.kinetic_coefficient)?;
         non_negative("friction.beta", f.speed_decay_s_per_m)?;
         positive("friction.vS", f.stribeck_speed_m_per_s)?;
+        non_negative(
+            "friction.pressureSensitivity",
+            f.pressure_sensitivity_per_pa,
+        )?;
         positive("wheel.J", self.wheel.inertia_kg_m2)?;
         non_negative("tread.lowSpeedDamping", self.damping.time_s)?;
         positive("tread.dampingFadeSpeed", self.damping.fade_speed_m_per_s)?;
@@ -221,8 +225,23 @@ impl ModelParams {
     /// These parameters on the road of `inputs`: the friction's road scale is an input.
     pub fn on_road(&self, inputs: &Inputs) -> ModelParams {
         let mut p = *self;
-        p.friction.road_scale = inputs.road_scale;
+        p.friction.road_scale = inputs.road_scale * self.pressure_factor(inputs);
         p
+    }
+
+    /// The friction's contact-pressure factor 1/(1 + kp·pm) at the inputs' load and pressure,
+    /// pm = Fz/(lc·wc) the contact's mean pressure (lc = 2·a' for the limited shape); 1 when
+    /// kp = 0 or without contact (nothing is computed then).
+    pub fn pressure_factor(&self, inputs: &Inputs) -> f64 {
+        if self.friction.pressure_sensitivity_per_pa == 0.0 {
+            return 1.0;
+        }
+        match Contact::new(&self.tire, self.pressure, inputs.load_n, inputs.inflation_pa) {
+            Ok(c) if c.is_loaded() => self
+                .friction
+                .pressure_factor(c.load_n / (2.0 * c.half_length_m * c.width_m)),
+            _ => 1.0,
+        }
     }
 }
 
