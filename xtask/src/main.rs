@@ -8,6 +8,7 @@ mod measurements;
 mod python;
 mod steady;
 mod test;
+mod tire;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -31,6 +32,10 @@ tasks:
   steady [k=v ..]  print the steady solution for the Table 6 inputs as JSON
   fit <csv> --R0 m [--po Pa] [--name N] [--out DIR] [--json]
                    tire constants from footprint measurements (.ssv + name = value)
+  fit-friction INPUT [--pa PA] [--law exponential|linear] [--geometry PRESET] [--out DIR]
+               [--name NAME] [--json]
+                   tread.Kx and the friction law from a Magic Formula .tir or measured
+                   steady mu-slip points (CSV), against the unit's steady march
 ";
 
 pub type Result<T = ()> = std::result::Result<T, String>;
@@ -47,6 +52,7 @@ fn main() -> ExitCode {
         Some("steady") => steady::print(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
         Some("fit") => fit::command(&args[1..]),
+        Some("fit-friction") => tire::command(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
