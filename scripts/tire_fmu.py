@@ -164,14 +164,20 @@ def selector(fmu_path, variable, item):
     return selector_values(fmu_path, variable)[item]
 
 
-def preset(fmu_path, name):
-    """A tire preset shipped in the FMU's resources/ (`name = value` lines) as start values."""
-    _, unzip_dir = _unpacked(str(fmu_path))
+def read_listing(path):
+    """A parameter listing (`name = value` lines, `#` comments), as `cargo xtask fit` and
+    `cargo xtask fit-friction` write NAME.txt, as start values."""
     values = {}
-    with open(f"{unzip_dir}/resources/{name}.txt") as f:
+    with open(path) as f:
         for line in f:
             line = line.split("#", 1)[0].strip()
             if line:
                 key, value = (part.strip() for part in line.split("=", 1))
                 values[key] = float(value)
     return values
+
+
+def preset(fmu_path, name):
+    """A tire preset shipped in the FMU's resources/ (`name = value` lines) as start values."""
+    _, unzip_dir = _unpacked(str(fmu_path))
+    return read_listing(f"{unzip_dir}/resources/{name}.txt")

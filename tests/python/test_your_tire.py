@@ -1,0 +1,47 @@
+"""A tire fitted by `cargo xtask fit-friction` from the shipped Magic Formula file, loaded into
+the packaged FMU by fmpy from its NAME.txt, gives the fit's own steady Fx (the physics core's
+steady march, in the --json report) within 0.5 % at five braking slips, at FNOMIN and 2 bar.
+The FMU starts in the steady state of its initial inputs (init.steady), so its Fx at t = 0 is
+the steady force of the loaded parameters."""
+
+import json
+import subprocess
+
+import pytest
+
+from conftest import ROOT
+from tire_fmu import TireFMU, read_listing
+
+
+@pytest.fixture(scope="module")
+def fitted(tmp_path_factory):
+    out = tmp_path_factory.mktemp("your_tire")
+    run = subprocess.run(
+        ["cargo", "xtask", "fit-friction", "data/mf61_205_60R15.tir", "--out", str(out), "--name", "t205", "--json"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    )
+    return json.loads(run.stdout), out
+
+
+def test_the_files_are_listed_and_the_parameters_named(fitted):
+    report, out = fitted
+    assert str(out / "t205.txt") in report["files"] and str(out / "t205.ssv") in report["files"]
+    for name in ("tread.Kx", "friction.mu0", "friction.muK", "friction.vS", "tire.R0"):
+        assert name in report["parameters"]
+    assert report["parameters"]["friction.law"] == 2
+    assert report["residuals"]["rms_percent"] < 5.0
+
+
+def test_the_preset_through_the_fmu_gives_the_fits_steady_force(fmu_path, fitted):
+    report, out = fitted
+    values = read_listing(out / "t205.txt")
+    points = [
+        p for p in report["residuals"]["points"]
+        if p["Fz"] == 4000.0 and p["pa"] == 200000.0 and round(-p["kappa"], 4) in (0.02, 0.05, 0.1, 0.2, 0.6)
+    ]
+    assert len(points) == 5
+    with TireFMU(fmu_path, values, name="t205") as tire:
+        for p in points:
+            tire.restart({**values, "Fz": p["Fz"], "pa": p["pa"], "V": p["V"], "omega": p["omega"]})
+            fx = tire.get("Fx")
+            assert fx == pytest.approx(p["Fx_unit"], rel=0.005), f"kappa {p['kappa']}"
