@@ -22,9 +22,15 @@ pub struct LinuxLibrary {
     out_dir: PathBuf,
 }
 
-/// binaries/linux64: the library for glibc GLIBC_BASELINE, by cargo-zigbuild.
+/// binaries/linux64: the library for glibc GLIBC_BASELINE, by cargo-zigbuild, copied out of
+/// cargo's folder (target/fmu/linux64/), where the panic-probe build, which shares that folder,
+/// cannot replace it before it is packed.
 pub fn build_linux() -> Result<LinuxLibrary> {
-    let (library, out_dir) = build()?;
+    let (built, out_dir) = build()?;
+    let folder = root().join("target").join("fmu").join("linux64");
+    std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    let library = folder.join(format!("{MODEL_IDENTIFIER}.so"));
+    std::fs::copy(&built, &library).map_err(|e| format!("{}: {e}", library.display()))?;
     Ok(LinuxLibrary { library, out_dir })
 }
 
