@@ -64,6 +64,9 @@
     <Unit name="1/Pa">
       <BaseUnit kg="-1" m="1" s="2"/>
     </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
     <Unit name="N/m3">
       <BaseUnit kg="1" m="-2" s="-2"/>
     </Unit>
@@ -1253,6 +1256,30 @@
     <!-- 292 -->
     <ScalarVariable name="friction.pressureSensitivity" valueReference="19" causality="parameter" variability="tunable" initial="exact" description="kp: the friction law is multiplied by 1/(1 + kp*pm), pm = Fz/(lc*wc) the contact's mean pressure, so that friction falls as the pressure rises, as rubber's does (0: off, the paper's model); not in the paper">
       <Real unit="1/Pa" min="0" max="1e-3" start="0"/>
+    </ScalarVariable>
+    <!-- 293 -->
+    <ScalarVariable name="tire.rollingRadius" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Free rolling radius re; values: 1 = contact (re = a/atan(a/h), where a sticking tread carries no net force); 2 = magicFormula (MF-Tyre's effective rolling radius re = R0 - rhoFz0*(DREFF*atan(BREFF*dR/rhoFz0) + FREFF*dR/rhoFz0), rhoFz0 = FNOMIN/Cz, with the constant-speed brush only, not in the paper)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- 294 -->
+    <ScalarVariable name="tire.BREFF" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="MF-Tyre's BREFF: low-load stiffness of the effective rolling radius (with tire.rollingRadius = 2)">
+      <Real unit="1" min="0" max="100" start="8.4"/>
+    </ScalarVariable>
+    <!-- 295 -->
+    <ScalarVariable name="tire.DREFF" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="MF-Tyre's DREFF: peak value of the effective rolling radius's atan term (with tire.rollingRadius = 2)">
+      <Real unit="1" min="0" max="10" start="0.27"/>
+    </ScalarVariable>
+    <!-- 296 -->
+    <ScalarVariable name="tire.FREFF" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="MF-Tyre's FREFF: high-load stiffness of the effective rolling radius (with tire.rollingRadius = 2)">
+      <Real unit="1" min="-10" max="10" start="0.07"/>
+    </ScalarVariable>
+    <!-- 297 -->
+    <ScalarVariable name="tire.FNOMIN" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="MF-Tyre's FNOMIN: nominal load, which with tire.Cz sets the nominal deflection rhoFz0 = FNOMIN/Cz of the effective rolling radius (with tire.rollingRadius = 2)">
+      <Real unit="N" min="1" max="1e6" start="3000"/>
+    </ScalarVariable>
+    <!-- 298 -->
+    <ScalarVariable name="tire.Cz" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="MF-Tyre's VERTICAL_STIFFNESS Cz, for the nominal deflection rhoFz0 = FNOMIN/Cz of the effective rolling radius (with tire.rollingRadius = 2; the unit's deflection dR stays Eq. 2's)">
+      <Real unit="N/m" min="1000" max="1e8" start="130000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

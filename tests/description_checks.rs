@@ -38,7 +38,7 @@ fn assert_rejected(from: &str, to: &str, expected: &str) {
 #[test]
 fn the_real_description_passes() {
     let md = check_description(&real_description()).unwrap_or_else(|e| panic!("{e:?}"));
-    assert_eq!(md.model_variables.variables.len(), 26 + 5 + 15 + 6 * 41);
+    assert_eq!(md.model_variables.variables.len(), 32 + 5 + 15 + 6 * 41);
 }
 
 #[test]
@@ -165,7 +165,8 @@ fn selectors_must_list_their_values_from_min_to_max() {
             "contact.kinematics",
             "pressure.shape",
             "friction.law",
-            "wheel.mode"
+            "wheel.mode",
+            "tire.rollingRadius"
         ]
     );
     assert!(selectors.iter().all(|(_, items)| items.len() == 2));

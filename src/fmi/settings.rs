@@ -6,7 +6,7 @@ use super::description::{
 };
 use crate::physics::{
     FrictionLaw, FrictionParams, Inputs, Kinematics, LowSpeedDamping, ModelParams, PressureShape,
-    Stepping, TireParams, WheelMode, WheelParams,
+    RollingRadiusLaw, Stepping, TireParams, WheelMode, WheelParams,
 };
 
 /// Everything a master can set, in SI units.
@@ -51,6 +51,11 @@ pub fn input_mut(inputs: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
         | TirePo
         | TireA
         | TireB
+        | TireBREFF
+        | TireDREFF
+        | TireFREFF
+        | TireFNOMIN
+        | TireCz
         | TreadKx
         | PressurePLim
         | FrictionMu0
@@ -136,6 +141,11 @@ impl Settings {
             TirePo => &mut self.tire.carcass_rigidity_pa,
             TireA => &mut self.tire.length_coeff_a,
             TireB => &mut self.tire.length_coeff_b_per_m,
+            TireBREFF => &mut self.tire.effective_radius.breff,
+            TireDREFF => &mut self.tire.effective_radius.dreff,
+            TireFREFF => &mut self.tire.effective_radius.freff,
+            TireFNOMIN => &mut self.tire.effective_radius.nominal_load_n,
+            TireCz => &mut self.tire.effective_radius.vertical_stiffness_n_per_m,
             TreadKx => &mut self.tread_stiffness_n_per_m3,
             PressurePLim => &mut self.pressure_limit_pa,
             FrictionMu0 => &mut self.friction.static_coefficient,
@@ -161,6 +171,11 @@ impl Settings {
             IntegerVariable::PressureShape => self.pressure_shape.into(),
             IntegerVariable::FrictionLaw => self.friction_law.into(),
             IntegerVariable::WheelMode => self.wheel_mode.into(),
+            IntegerVariable::TireRollingRadius => match self.tire.rolling_radius {
+                RollingRadiusLaw::Contact => selectors::TireRollingRadius::Contact,
+                RollingRadiusLaw::MagicFormula => selectors::TireRollingRadius::MagicFormula,
+            }
+            .into(),
         }
     }
 
@@ -179,6 +194,12 @@ impl Settings {
                 self.friction_law = value.try_into().map_err(unknown)?
             }
             IntegerVariable::WheelMode => self.wheel_mode = value.try_into().map_err(unknown)?,
+            IntegerVariable::TireRollingRadius => {
+                self.tire.rolling_radius = match value.try_into().map_err(unknown)? {
+                    selectors::TireRollingRadius::Contact => RollingRadiusLaw::Contact,
+                    selectors::TireRollingRadius::MagicFormula => RollingRadiusLaw::MagicFormula,
+                }
+            }
         }
         Ok(())
     }
@@ -305,6 +326,7 @@ mod tests {
             IntegerVariable::PressureShape,
             IntegerVariable::FrictionLaw,
             IntegerVariable::WheelMode,
+            IntegerVariable::TireRollingRadius,
         ] {
             for bad in [0, 3, -1, i32::MAX] {
                 let before = s;

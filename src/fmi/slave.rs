@@ -111,6 +111,11 @@ impl Outputs {
             | TirePo
             | TireA
             | TireB
+            | TireBREFF
+            | TireDREFF
+            | TireFREFF
+            | TireFNOMIN
+            | TireCz
             | TreadKx
             | PressurePLim
             | FrictionMu0

@@ -21,6 +21,67 @@ pub struct TireParams {
     pub length_coeff_a: f64,
     /// B of Eq. 4 [1/m].
     pub length_coeff_b_per_m: f64,
+    /// Which law gives the free rolling radius re.
+    pub rolling_radius: RollingRadiusLaw,
+    /// The coefficients of [`RollingRadiusLaw::MagicFormula`] (kept whichever law is in use).
+    pub effective_radius: EffectiveRadius,
+}
+
+/// The law of the free rolling radius re.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum RollingRadiusLaw {
+    /// re = a/atan(a/h): the radius at which a sticking tread carries no net force. It falls by
+    /// about half of each millimetre of deflection.
+    Contact,
+    /// MF-Tyre's effective rolling radius (BREFF, DREFF, FREFF), which falls by about a tenth
+    /// of each millimetre as a radial tire's does (not in the paper).
+    MagicFormula,
+}
+
+/// MF-Tyre's effective rolling radius law, written with the unit's deflection dR:
+/// re = R0 − ρFz0·(DREFF·atan(BREFF·dR/ρFz0) + FREFF·dR/ρFz0), ρFz0 = FNOMIN/Cz. With MF's
+/// linear spring dR = Fz/Cz, dR/ρFz0 = Fz/FNOMIN and this is MF's law (its free radius
+/// without centrifugal growth: Q_RE0 = 1, Q_V1 = 0).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EffectiveRadius {
+    /// BREFF [1].
+    pub breff: f64,
+    /// DREFF [1].
+    pub dreff: f64,
+    /// FREFF [1].
+    pub freff: f64,
+    /// FNOMIN, nominal load [N].
+    pub nominal_load_n: f64,
+    /// Cz, MF's vertical stiffness (VERTICAL_STIFFNESS) [N/m].
+    pub vertical_stiffness_n_per_m: f64,
+}
+
+impl Default for EffectiveRadius {
+    /// Typical passenger-car radial values, FNOMIN at the Table 6 load and Cz that of the
+    /// paper's tire there (3000 N over dR = 23.2 mm).
+    fn default() -> Self {
+        EffectiveRadius {
+            breff: 8.4,
+            dreff: 0.27,
+            freff: 0.07,
+            nominal_load_n: 3000.0,
+            vertical_stiffness_n_per_m: 1.3e5,
+        }
+    }
+}
+
+impl EffectiveRadius {
+    /// ρFz0 = FNOMIN/Cz, the nominal deflection [m].
+    pub fn nominal_deflection_m(&self) -> f64 {
+        self.nominal_load_n / self.vertical_stiffness_n_per_m
+    }
+
+    /// re at a deflection dR for a free radius R0 [m].
+    pub fn radius_m(&self, free_radius_m: f64, deflection_m: f64) -> f64 {
+        let rho0 = self.nominal_deflection_m();
+        let d = deflection_m / rho0;
+        free_radius_m - rho0 * (self.dreff * math::atan(self.breff * d) + self.freff * d)
+    }
 }
 
 impl Default for TireParams {
@@ -34,6 +95,8 @@ impl Default for TireParams {
             carcass_rigidity_pa: 0.0,
             length_coeff_a: 0.9766,
             length_coeff_b_per_m: 0.78,
+            rolling_radius: RollingRadiusLaw::Contact,
+            effective_radius: EffectiveRadius::default(),
         }
     }
 }
@@ -73,6 +136,22 @@ impl TireParams {
     /// The largest deflection the contact geometry follows (see [`MAX_DEFLECTION_RATIO`]).
     pub fn max_deflection_m(&self) -> f64 {
         MAX_DEFLECTION_RATIO * self.free_radius_m
+    }
+
+    /// The free rolling radius at a contact half-length a, loaded radius h and deflection dR,
+    /// by the law in use.
+    pub fn free_rolling_radius_m(
+        &self,
+        half_length_m: f64,
+        loaded_radius_m: f64,
+        deflection_m: f64,
+    ) -> f64 {
+        match self.rolling_radius {
+            RollingRadiusLaw::Contact => free_rolling_radius(half_length_m, loaded_radius_m),
+            RollingRadiusLaw::MagicFormula => self
+                .effective_radius
+                .radius_m(self.free_radius_m, deflection_m),
+        }
     }
 
     /// k of Eq. 4–5.
@@ -148,7 +227,7 @@ pub struct Contact {
     pub geometric_length_m: f64,
     /// Half-length of the loaded zone, a (a' ≥ a for the limited pressure) [m].
     pub half_length_m: f64,
-    /// re = a / atan(a/h), free rolling radius [m].
+    /// re, free rolling radius: a / atan(a/h), or MF's law (see [`RollingRadiusLaw`]) [m].
     pub free_rolling_radius_m: f64,
     /// wc [m].
     pub width_m: f64,
@@ -193,7 +272,7 @@ impl Contact {
             loaded_radius_m,
             geometric_length_m,
             half_length_m: a,
-            free_rolling_radius_m: free_rolling_radius(a, loaded_radius_m),
+            free_rolling_radius_m: tire.free_rolling_radius_m(a, loaded_radius_m, deflection_m),
             width_m: tire.contact_width_m,
             pressure,
         })

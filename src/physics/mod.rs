@@ -19,7 +19,7 @@ pub mod wheel;
 
 pub use error::ContactError;
 pub use friction::{FrictionLaw, FrictionParams};
-pub use geometry::{Contact, TireParams};
+pub use geometry::{Contact, EffectiveRadius, RollingRadiusLaw, TireParams};
 pub use kinematics::Kinematics;
 pub use model::{
     free_rolling_spin, ContactModel, ContactReport, Excursion, Inputs, LowSpeedDamping,

@@ -2,7 +2,7 @@
 
 use super::error::{finite, ContactError};
 use super::friction::FrictionParams;
-use super::geometry::{Contact, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
+use super::geometry::{Contact, RollingRadiusLaw, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
 use super::kinematics::{xi_rate, Kinematics};
 use super::math;
 use super::pressure::PressureShape;
@@ -215,6 +215,45 @@ impl ModelParams {
                 valid: "[0, 1)",
             });
         }
+        if t.rolling_radius == RollingRadiusLaw::MagicFormula {
+            self.validate_effective_radius()?;
+        }
+        Ok(())
+    }
+
+    /// MF's rolling radius law: meaningful coefficients, the constant-speed brush (the rigid
+    /// rotation's tread speed makes a sticking tread force-free at a/atan(a/h) only), and
+    /// re > 0 up to the deflection limit (re falls with dR for FREFF ≥ 0; the limit and the
+    /// midpoint are checked for a negative FREFF).
+    fn validate_effective_radius(&self) -> Result<(), ContactError> {
+        let t = &self.tire;
+        let e = &t.effective_radius;
+        non_negative("tire.BREFF", e.breff)?;
+        non_negative("tire.DREFF", e.dreff)?;
+        finite("tire.FREFF", e.freff)?;
+        positive("tire.FNOMIN", e.nominal_load_n)?;
+        positive("tire.Cz", e.vertical_stiffness_n_per_m)?;
+        if self.kinematics != Kinematics::ConstantSpeed {
+            return Err(ContactError::OutOfRange {
+                quantity: "contact.kinematics (tire.rollingRadius = 2, MF's law, needs the \
+                           constant-speed brush, 2: the rigid rotation's tread carries no \
+                           force at re = a/atan(a/h) only)",
+                value: 1.0,
+                valid: "[2, 2]",
+            });
+        }
+        let top = t.max_deflection_m();
+        for deflection_m in [0.5 * top, top] {
+            let re = e.radius_m(t.free_radius_m, deflection_m);
+            if !(re > 0.0 && re <= t.free_radius_m) {
+                return Err(ContactError::OutOfRange {
+                    quantity: "tire.BREFF, tire.DREFF, tire.FREFF, tire.FNOMIN and tire.Cz \
+                               (MF's re at half the deflection limit and at it)",
+                    value: re,
+                    valid: "(0, tire.R0]",
+                });
+            }
+        }
         Ok(())
     }
 
@@ -236,7 +275,12 @@ impl ModelParams {
         if self.friction.pressure_sensitivity_per_pa == 0.0 {
             return 1.0;
         }
-        match Contact::new(&self.tire, self.pressure, inputs.load_n, inputs.inflation_pa) {
+        match Contact::new(
+            &self.tire,
+            self.pressure,
+            inputs.load_n,
+            inputs.inflation_pa,
+        ) {
             Ok(c) if c.is_loaded() => self
                 .friction
                 .pressure_factor(c.load_n / (2.0 * c.half_length_m * c.width_m)),

@@ -232,6 +232,7 @@ impl Fit {
             carcass_rigidity_pa: self.carcass_rigidity_pa,
             length_coeff_a: self.a.value,
             length_coeff_b_per_m: self.b.value,
+            ..Default::default()
         }
     }
 

@@ -15,7 +15,7 @@
 //! - Contact width: wc = 0.75·WIDTH. Kx and wc enter the steady force only as Kx·wc and
 //!   Fz/wc (stress and pressure scale alike), so the fit's Kx absorbs this choice.
 
-use brake_contact::physics::TireParams;
+use brake_contact::physics::{EffectiveRadius, TireParams};
 
 use super::tir::TirFile;
 use crate::Result;
@@ -32,6 +32,42 @@ const MAX_CARCASS_RIGIDITY_PA: f64 = 1e6;
 pub struct Derived {
     pub tire: TireParams,
     pub how: Vec<String>,
+}
+
+/// MF's effective rolling radius law of a `.tir` ([VERTICAL]'s BREFF, DREFF, FREFF with FNOMIN
+/// and VERTICAL_STIFFNESS), where the file gives all three coefficients; None where it gives
+/// none; an error naming the line where it gives some only, or a value that is no number.
+pub fn effective_radius(f: &TirFile) -> Result<Option<EffectiveRadius>> {
+    let keys = ["BREFF", "DREFF", "FREFF"];
+    let mut values = [0.0; 3];
+    let mut present = Vec::new();
+    for (key, value) in keys.iter().zip(values.iter_mut()) {
+        if let Some(x) = f.number_or_none("VERTICAL", key)? {
+            *value = x;
+            present.push(*key);
+        }
+    }
+    if present.is_empty() {
+        return Ok(None);
+    }
+    if present.len() < keys.len() {
+        let missing = keys
+            .iter()
+            .find(|k| !present.contains(k))
+            .expect("one is missing");
+        let line = f.line_of("VERTICAL", present[0]).unwrap_or(1);
+        return Err(format!(
+            "line {line}: [VERTICAL] gives {} but no {missing}: MF's rolling radius needs BREFF, DREFF and FREFF",
+            present.join(", ")
+        ));
+    }
+    Ok(Some(EffectiveRadius {
+        breff: values[0],
+        dreff: values[1],
+        freff: values[2],
+        nominal_load_n: f.positive("VERTICAL", "FNOMIN")?,
+        vertical_stiffness_n_per_m: f.positive("VERTICAL", "VERTICAL_STIFFNESS")?,
+    }))
 }
 
 pub fn from_tir(f: &TirFile, pressure_pa: f64) -> Result<Derived> {
@@ -103,6 +139,7 @@ pub fn from_tir(f: &TirFile, pressure_pa: f64) -> Result<Derived> {
             carcass_rigidity_pa: po,
             length_coeff_a: intercept,
             length_coeff_b_per_m: (-slope).max(0.0),
+            ..TireParams::default()
         },
         how,
     })

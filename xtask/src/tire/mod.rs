@@ -12,7 +12,9 @@ pub mod tir;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use brake_contact::fmi::description::selectors;
 use brake_contact::fmi::settings::Settings;
+use brake_contact::physics::{EffectiveRadius, RollingRadiusLaw};
 use serde_json::json;
 
 use crate::fit::{write_parameter_files, Parameter, ParameterSet};
@@ -298,6 +300,18 @@ impl Report {
                 .map(|e| Parameter::Real(e.unknown.variable, e.value, e.unknown.unit)),
         );
         entries.push(Parameter::Integer("friction.law", s.friction_law.into()));
+        if t.rolling_radius == RollingRadiusLaw::MagicFormula {
+            let e = &t.effective_radius;
+            entries.extend([
+                Parameter::Integer("contact.kinematics", s.kinematics.into()),
+                Parameter::Integer("tire.rollingRadius", 2),
+                Parameter::Real("tire.BREFF", e.breff, "1"),
+                Parameter::Real("tire.DREFF", e.dreff, "1"),
+                Parameter::Real("tire.FREFF", e.freff, "1"),
+                Parameter::Real("tire.FNOMIN", e.nominal_load_n, "N"),
+                Parameter::Real("tire.Cz", e.vertical_stiffness_n_per_m, "N/m"),
+            ]);
+        }
         ParameterSet {
             tool: "cargo xtask fit-friction",
             entries,
@@ -429,6 +443,21 @@ impl Report {
     }
 }
 
+/// Sets MF's effective rolling radius law, and the constant-speed brush that it needs (the
+/// rigid rotation's tread is force-free at re = a/atan(a/h) only); returns the report's line.
+pub fn use_effective_radius(settings: &mut Settings, law: EffectiveRadius) -> String {
+    settings.tire.rolling_radius = RollingRadiusLaw::MagicFormula;
+    settings.tire.effective_radius = law;
+    settings.kinematics = selectors::ContactKinematics::ConstantSpeed;
+    format!(
+        "re: MF's effective rolling radius (tire.rollingRadius = 2), BREFF = {}, DREFF = {}, FREFF = {}, FNOMIN/Cz = {:.2} mm; with it contact.kinematics = 2 (constant-speed brush)",
+        law.breff,
+        law.dreff,
+        law.freff,
+        1e3 * law.nominal_deflection_m()
+    )
+}
+
 /// The geometry of `--geometry`: a preset of `data/presets.csv` (fitted as `cargo xtask fit`
 /// fits it), or a `name = value` file (a preset's NAME.txt, e.g. from the FMU's resources/).
 pub fn geometry_preset(spec: &str, settings: &mut Settings) -> Result<String> {
@@ -528,7 +557,7 @@ pub fn run(o: &Options) -> Result<Report> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("tir"));
     let mut settings = Settings::from_start_values();
-    let (source, points, pressure_pa, what, mut geometry) = if is_tir {
+    let (source, points, pressure_pa, what, mut geometry, rolling) = if is_tir {
         let file = tir::parse(&text).map_err(at)?;
         let mf = Longitudinal::from_tir(&file).map_err(at)?;
         let pressure_pa = match o.pressure_pa {
@@ -547,6 +576,7 @@ pub fn run(o: &Options) -> Result<Report> {
             },
         };
         let points = tir_points(&mf, &file, pressure_pa).map_err(at)?;
+        let rolling = geometry::effective_radius(&file).map_err(at)?;
         let mut geometry = Vec::new();
         if o.geometry.is_none() {
             let derived = geometry::from_tir(&file, pressure_pa).map_err(at)?;
@@ -564,7 +594,14 @@ pub fn run(o: &Options) -> Result<Report> {
                 String::new()
             }
         );
-        (Source::Tir(mf), points, pressure_pa, what, geometry)
+        (
+            Source::Tir(mf),
+            points,
+            pressure_pa,
+            what,
+            geometry,
+            rolling,
+        )
     } else {
         let points = curves::parse_csv(&text).map_err(at)?;
         if o.geometry.is_none() {
@@ -574,10 +611,13 @@ pub fn run(o: &Options) -> Result<Report> {
         }
         let pressure = o.pressure_pa.unwrap_or(points[0].pressure_pa);
         let what = format!("{} measured steady points", points.len());
-        (Source::Csv, points, pressure, what, Vec::new())
+        (Source::Csv, points, pressure, what, Vec::new(), None)
     };
     if let Some(spec) = &o.geometry {
         geometry.push(geometry_preset(spec, &mut settings)?);
+    }
+    if let Some(law) = rolling {
+        geometry.push(use_effective_radius(&mut settings, law));
     }
     settings.inputs.inflation_pa = pressure_pa;
     settings
