@@ -5,6 +5,7 @@ The FMU starts in the steady state of its initial inputs (init.steady), so its F
 the steady force of the loaded parameters."""
 
 import json
+import math
 import subprocess
 
 import pytest
@@ -45,3 +46,27 @@ def test_the_preset_through_the_fmu_gives_the_fits_steady_force(fmu_path, fitted
             tire.restart({**values, "Fz": p["Fz"], "pa": p["pa"], "V": p["V"], "omega": p["omega"]})
             fx = tire.get("Fx")
             assert fx == pytest.approx(p["Fx_unit"], rel=0.005), f"kappa {p['kappa']}"
+
+
+def test_the_preset_rolls_at_mfs_effective_radius(fmu_path, fitted):
+    """The shipped file gives BREFF, DREFF and FREFF, so the preset selects MF's effective
+    rolling radius (tire.rollingRadius = 2, with the constant-speed brush it needs): the FMU's
+    re is R0 - rho0*(DREFF*atan(BREFF*dR/rho0) + FREFF*dR/rho0), rho0 = FNOMIN/Cz, at its own
+    dR within 1e-9 m, and that dR is the file's spring Fz/Cz, so dR/rho0 is MF's Fz/FNOMIN."""
+    report, out = fitted
+    values = read_listing(out / "t205.txt")
+    assert values["tire.rollingRadius"] == 2 and values["contact.kinematics"] == 2
+    assert report["parameters"]["tire.BREFF"] == 8.386
+    rho0 = values["tire.FNOMIN"] / values["tire.Cz"]
+
+    def closed_form(share):
+        return values["tire.R0"] - rho0 * (values["tire.DREFF"] * math.atan(values["tire.BREFF"] * share)
+                                           + values["tire.FREFF"] * share)
+
+    with TireFMU(fmu_path, values, name="t205") as tire:
+        for load in (2000.0, 4000.0, 6000.0):
+            tire.restart({**values, "Fz": load, "pa": 2e5, "V": 16.7, "omega": 16.7 / 0.3})
+            deflection, radius = tire.get("dR"), tire.get("re")
+            assert radius == pytest.approx(closed_form(deflection / rho0), abs=1e-9), f"Fz {load}"
+            assert deflection == pytest.approx(load / values["tire.Cz"], rel=1e-4)
+            assert radius == pytest.approx(closed_form(load / values["tire.FNOMIN"]), abs=1e-6)
