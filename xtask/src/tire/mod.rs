@@ -31,10 +31,12 @@ pub const LOAD_SHARES: [f64; 5] = [0.5, 0.75, 1.0, 1.25, 1.5];
 pub const PRESSURE_SHARES: [f64; 3] = [0.85, 1.0, 1.15];
 
 /// The slips κ a `.tir` is evaluated and fitted at: braking, 0 … −1 in steps of 0.01 and
-/// finer near 0. The unit is a braking contact; driving slips are not fitted.
+/// finer near 0, then driving, the same magnitudes with κ > 0.
 pub fn kappa_grid() -> Vec<f64> {
-    let mut k: Vec<f64> = [0.0025, 0.005, 0.0075].iter().map(|x| -x).collect();
-    k.extend((1..=100).map(|i| -0.01 * i as f64));
+    let mut magnitudes = vec![0.0025, 0.005, 0.0075];
+    magnitudes.extend((1..=100).map(|i| 0.01 * i as f64));
+    let mut k: Vec<f64> = magnitudes.iter().map(|x| -x).collect();
+    k.extend(magnitudes);
     k
 }
 
@@ -69,6 +71,22 @@ pub struct GroupReport {
     /// dFx/dκ at 0 [N]; None for measured points too few near zero.
     pub source_stiffness_n: Option<f64>,
     pub unit_stiffness_n: f64,
+    /// The rms residual over the braking (κ < 0) and the driving (κ > 0) points [% of the
+    /// peak force]; None for a side without points.
+    pub braking_rms_percent: Option<f64>,
+    pub driving_rms_percent: Option<f64>,
+    /// The driving side's peak μ = Fx/Fz and its slip κ, the source's and the unit's; None
+    /// for measured points without driving slips.
+    pub driving: Option<DrivingPeak>,
+}
+
+/// The driving side's peak friction, source against unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DrivingPeak {
+    pub source_mu: f64,
+    pub source_slip: f64,
+    pub unit_mu: f64,
+    pub unit_slip: f64,
 }
 
 #[derive(Debug, Clone)]
@@ -142,8 +160,9 @@ pub fn groups_of(points: &[Point]) -> Vec<(Group, Vec<usize>)> {
     groups
 }
 
-/// The largest braking μ = −Fx/Fz of a curve over κ ∈ [−1, 0] and its slip (positive),
-/// on a grid of `step` refined by a parabola through the best three.
+/// The largest value of `mu_at` over slips 0 … 1 and that slip, on a grid of `step` refined
+/// by a parabola through the best three: with mu_at(s) = −Fx(−s)/Fz the braking peak, with
+/// Fx(s)/Fz the driving one.
 pub fn braking_peak(step: f64, mut mu_at: impl FnMut(f64) -> Result<f64>) -> Result<(f64, f64)> {
     let n = (1.0 / step).round() as usize;
     let mut best = (f64::NEG_INFINITY, 0usize);
@@ -210,9 +229,16 @@ pub fn analyse(
             .max(1e-9);
         let mut sum = 0.0;
         let mut max = (0.0f64, 0.0);
+        // Σr² and the count, braking then driving.
+        let mut sides = [(0.0, 0usize); 2];
         for &i in &members {
             let r = 100.0 * (fit.unit_fx_n[i] - points[i].fx_n) / peak_force;
             sum += r * r;
+            if points[i].kappa != 0.0 {
+                let side = &mut sides[usize::from(points[i].kappa > 0.0)];
+                side.0 += r * r;
+                side.1 += 1;
+            }
             all.push(r);
             if r.abs() > max.0 {
                 max = (r.abs(), points[i].kappa);
@@ -228,6 +254,36 @@ pub fn analyse(
                     / g.load_n,
             )
         })?;
+        let unit_driving = |slip: f64| -> Result<f64> {
+            Ok(
+                fitting::unit_force_at(s, g.load_n, g.pressure_pa, g.speed_m_per_s, slip)?
+                    / g.load_n,
+            )
+        };
+        let source_driving = match source {
+            Source::Tir(mf) => Some(braking_peak(1e-4, |slip| {
+                Ok(mf.force(slip, g.load_n, g.pressure_pa, g.speed_m_per_s) / g.load_n)
+            })?),
+            Source::Csv => members
+                .iter()
+                .map(|&i| &points[i])
+                .filter(|p| p.kappa > 0.0)
+                .max_by(|a, b| (a.fx_n / a.load_n).total_cmp(&(b.fx_n / b.load_n)))
+                .map(|best| (best.fx_n / best.load_n, best.kappa)),
+        };
+        let driving = match source_driving {
+            Some((source_mu, source_slip)) => {
+                let (unit_mu, unit_slip) = braking_peak(0.002, unit_driving)?;
+                Some(DrivingPeak {
+                    source_mu,
+                    source_slip,
+                    unit_mu,
+                    unit_slip,
+                })
+            }
+            None => None,
+        };
+        let side_rms = |(sum, n): (f64, usize)| (n > 0).then(|| (sum / n as f64).sqrt());
         let (source_peak, source_stiffness) = match source {
             Source::Tir(mf) => (
                 braking_peak(1e-4, |slip| {
@@ -260,6 +316,9 @@ pub fn analyse(
             unit_peak_slip,
             source_stiffness_n: source_stiffness,
             unit_stiffness_n: fitting::unit_stiffness(s, g.load_n, g.pressure_pa, g.speed_m_per_s)?,
+            braking_rms_percent: side_rms(sides[0]),
+            driving_rms_percent: side_rms(sides[1]),
+            driving,
         });
     }
     let rms = (all.iter().map(|r| r * r).sum::<f64>() / all.len().max(1) as f64).sqrt();
@@ -366,6 +425,27 @@ impl Report {
         }
         let _ = writeln!(
             s,
+            "\n  braking and driving sides:\n    Fz [N]   pa [kPa]  rms brake/drive [%]   driving peak μ src/unit   its slip src/unit"
+        );
+        let percent = |x: Option<f64>| x.map_or("n/a".into(), |v| format!("{v:.2}"));
+        for r in &self.groups {
+            let driving = r.driving.map_or("n/a (no driving points)".into(), |d| {
+                format!(
+                    "{:7.4} / {:6.4}         {:6.4} / {:6.4}",
+                    d.source_mu, d.unit_mu, d.source_slip, d.unit_slip
+                )
+            });
+            let _ = writeln!(
+                s,
+                "  {:8.0}  {:8.1}  {:>7} / {:<7}        {driving}",
+                r.group.load_n,
+                r.group.pressure_pa / 1e3,
+                percent(r.braking_rms_percent),
+                percent(r.driving_rms_percent),
+            );
+        }
+        let _ = writeln!(
+            s,
             "\noverall: rms {:.2} %, max {:.2} % of the peak force (per load)",
             self.rms_percent, self.max_percent
         );
@@ -410,6 +490,11 @@ impl Report {
                     "peak_mu_source": r.source_peak_mu, "peak_mu_unit": r.unit_peak_mu,
                     "peak_slip_source": r.source_peak_slip, "peak_slip_unit": r.unit_peak_slip,
                     "slip_stiffness_source": r.source_stiffness_n, "slip_stiffness_unit": r.unit_stiffness_n,
+                    "rms_percent_braking": r.braking_rms_percent, "rms_percent_driving": r.driving_rms_percent,
+                    "driving_peak_mu_source": r.driving.map(|d| d.source_mu),
+                    "driving_peak_mu_unit": r.driving.map(|d| d.unit_mu),
+                    "driving_peak_slip_source": r.driving.map(|d| d.source_slip),
+                    "driving_peak_slip_unit": r.driving.map(|d| d.unit_slip),
                 })
             })
             .collect();
@@ -807,7 +892,7 @@ mod tests {
     /// The shipped 205/60 R15 at FNOMIN and its INFLPRES, over braking slips 0–1: rms ≤ 3 %
     /// of the peak force, peak μ within 2 % and its slip within 0.02, slip stiffness within 5 %
     /// of MF's own (evaluated from the file by [`mf`], whose equations the mf tests check by
-    /// hand).
+    /// hand). The driving side, fitted with it, is held to the same rms, peak and slip.
     #[test]
     fn the_shipped_tir_meets_the_acceptance_figures() {
         let o = options(&[shipped().display().to_string()]).unwrap();
@@ -818,7 +903,14 @@ mod tests {
             .find(|r| r.group.load_n == 4000.0 && r.group.pressure_pa == 2e5)
             .expect("the FNOMIN row");
         eprintln!("{}", report.text());
-        assert!(nominal.rms_percent <= 3.0, "rms {}", nominal.rms_percent);
+        let braking_rms = nominal.braking_rms_percent.unwrap();
+        assert!(braking_rms <= 3.0, "braking rms {braking_rms}");
+        let driving_rms = nominal.driving_rms_percent.unwrap();
+        assert!(driving_rms <= 3.0, "driving rms {driving_rms}");
+        let d = nominal.driving.expect("MF gives the driving side");
+        assert!((d.unit_mu / d.source_mu - 1.0).abs() <= 0.02, "{d:?}");
+        assert!((d.unit_slip - d.source_slip).abs() <= 0.02, "{d:?}");
+        assert!(report.groups.iter().all(|r| r.driving.is_some()));
         assert!(
             (nominal.unit_peak_mu / nominal.source_peak_mu - 1.0).abs() <= 0.02,
             "peak μ {} vs {}",
@@ -912,6 +1004,77 @@ mod tests {
         std::fs::remove_dir_all(&dir).ok();
     }
 
+    /// data/mf61_205_60R15_sampled.csv: the shipped file's MF curves at 3, 4 and 5 kN, 2 bar,
+    /// 60 km/h, at braking and driving slips, with noise of 1 % of Fz on Fx (normal, StdRng
+    /// seeded 2014), rounded to 1 N. Not a measurement: a CSV in a test rig's layout.
+    fn sampled_csv() -> String {
+        let file = tir::parse(&std::fs::read_to_string(shipped()).unwrap()).unwrap();
+        let mf = Longitudinal::from_tir(&file).unwrap();
+        let noise = Normal::new(0.0, 0.01).unwrap();
+        let mut rng = rand::rngs::StdRng::seed_from_u64(2014);
+        let slips = [
+            0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0,
+            60.0, 80.0, 100.0,
+        ];
+        let mut text = String::from(
+            "# Not a measurement: the Magic Formula curves of data/mf61_205_60R15.tir sampled in a\n\
+             # test rig's layout, with normal noise of 1 % of Fz on Fx from a fixed seed (data/README.md).\n\
+             kappa [%],load [kN],speed [km/h],pressure [bar],Fx [N]\n",
+        );
+        let speed = 60.0 / 3.6;
+        for load in [3000.0, 4000.0, 5000.0] {
+            for sign in [-1.0, 1.0] {
+                for slip in slips.iter().filter(|&&x| sign < 0.0 || x <= 60.0) {
+                    let kappa = sign * slip / 100.0;
+                    let fx = mf.force(kappa, load, 2e5, speed) + load * noise.sample(&mut rng);
+                    text += &format!("{},{},60,2,{:.0}\n", sign * slip, load / 1e3, fx);
+                }
+            }
+        }
+        text
+    }
+
+    /// The shipped sampled CSV is what [`sampled_csv`] makes (REGENERATE_SAMPLED_CSV=1 writes
+    /// it), and `fit-friction data/mf61_205_60R15_sampled.csv --geometry preset_155R13` fits
+    /// it: files written, both sides reported, the fit within the report's warning level.
+    #[test]
+    fn the_sampled_csv_through_the_command() {
+        let path = crate::root()
+            .join("data")
+            .join("mf61_205_60R15_sampled.csv");
+        let made = sampled_csv();
+        if std::env::var_os("REGENERATE_SAMPLED_CSV").is_some() {
+            std::fs::write(&path, &made).unwrap();
+        }
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), made);
+        let dir = std::env::temp_dir().join(format!("fit-friction-sampled-{}", std::process::id()));
+        let args: Vec<String> = [
+            path.display().to_string(),
+            "--geometry".into(),
+            "preset_155R13".into(),
+            "--out".into(),
+            dir.display().to_string(),
+            "--name".into(),
+            "sampled".into(),
+        ]
+        .to_vec();
+        let report = run(&options(&args).unwrap()).unwrap();
+        eprintln!("{}", report.text());
+        assert_eq!(report.points.len(), 3 * (18 + 16));
+        assert_eq!(report.groups.len(), 3);
+        assert!(report.warnings.is_empty() && report.rms_percent <= WARN_RMS_PERCENT);
+        for r in &report.groups {
+            assert!(r.braking_rms_percent.is_some() && r.driving.is_some());
+            // The noise alone is 1 % of Fz, about 1 % of the peak force.
+            assert!(r.rms_percent > 0.5, "{}", r.rms_percent);
+        }
+        command(&args).unwrap();
+        for file in ["sampled.txt", "sampled.ssv"] {
+            assert!(dir.join(file).is_file(), "{file}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
     /// A bad .tir is refused by the command, naming its line.
     #[test]
     fn bad_tir_files_are_refused_with_their_line() {
@@ -933,6 +1096,8 @@ mod tests {
                 text.replace("LONGVL = 16.7", "LONGVL = fast"),
                 line_of("LONGVL"),
             ),
+            // MF's rolling radius needs all three of BREFF, DREFF and FREFF.
+            (text.replace("FREFF = 0.07394\n", ""), line_of("BREFF")),
         ];
         for (bad, line) in cases {
             let path = dir.join("bad.tir");
