@@ -19,7 +19,8 @@ use super::state::MachineState;
 use crate::physics::{ContactModel, Inputs};
 
 pub const MAGIC: &[u8; 4] = b"BCST";
-/// 4: FrictionParams carries friction.pressureSensitivity (states of version 3 are refused).
+/// 4: FrictionParams carries friction.pressureSensitivity, TireParams the rolling radius law
+/// (tire.rollingRadius) and its coefficients; states of version 3 are refused.
 pub const FORMAT_VERSION: u32 = 4;
 const HEADER_LEN: usize = 4 + 4 + 38 + 8;
 
@@ -216,5 +217,17 @@ mod tests {
         bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
         let e = deserialize(&bytes).unwrap_err();
         assert_eq!(e, "state format version 3; this FMU reads version 4");
+    }
+
+    /// The rolling radius law and its coefficients travel in a state of this version.
+    #[test]
+    fn the_rolling_radius_law_travels_in_the_state() {
+        let mut start = Snapshot::at_start();
+        let tire = &mut start.settings.tire;
+        tire.rolling_radius = crate::physics::RollingRadiusLaw::MagicFormula;
+        tire.effective_radius.breff = 9.5;
+        tire.effective_radius.vertical_stiffness_n_per_m = 2.1e5;
+        let back = deserialize(&serialize(&start)).unwrap();
+        assert_eq!(back.settings, start.settings);
     }
 }
