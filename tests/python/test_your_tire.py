@@ -9,6 +9,7 @@ import math
 import subprocess
 
 import pytest
+from fmpy.fmi1 import FMICallException
 
 from conftest import ROOT
 from tire_fmu import TireFMU, read_listing
@@ -70,3 +71,17 @@ def test_the_preset_rolls_at_mfs_effective_radius(fmu_path, fitted):
             assert radius == pytest.approx(closed_form(deflection / rho0), abs=1e-9), f"Fz {load}"
             assert deflection == pytest.approx(load / values["tire.Cz"], rel=1e-4)
             assert radius == pytest.approx(closed_form(load / values["tire.FNOMIN"]), abs=1e-6)
+
+
+def test_mfs_rolling_radius_with_the_rigid_rotation_is_refused_at_initialization(fmu_path):
+    """The rigid rotation's tread is force-free at re = a/atan(a/h) only: MF's law with it is an
+    fmi2Error at initialization, whose log line names contact.kinematics."""
+    tire = TireFMU(fmu_path)
+    tire.fmu.reset()
+    tire.fmu.setupExperiment(startTime=0.0)
+    tire.set("tire.rollingRadius", 2)
+    tire.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        tire.fmu.exitInitializationMode()
+    assert any("contact.kinematics" in m and "tire.rollingRadius = 2" in m for _, _, m in tire.messages), tire.messages
+    tire.fmu.freeInstance()
