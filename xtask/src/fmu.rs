@@ -34,6 +34,56 @@ pub fn build_linux() -> Result<LinuxLibrary> {
     Ok(LinuxLibrary { library, out_dir })
 }
 
+/// target/fmu/linux64-only/BrakeContact.fmu: the distributable but for its Windows library,
+/// for the tests that load only the Linux one while the Windows library is still building.
+/// Its description, library, icon and presets are the distributable's, byte for byte
+/// ([`same_entries`] checks it); only its page differs, which names the platforms.
+pub fn pack_linux_only(linux: &LinuxLibrary) -> Result<PathBuf> {
+    pack_into(
+        &root().join("target").join("fmu").join("linux64-only"),
+        &linux.out_dir.join("modelDescription.xml"),
+        &[(
+            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            linux.library.clone(),
+        )],
+        MODEL_IDENTIFIER,
+    )
+}
+
+/// Checks that every entry of the archive `part` but its documentation is in `whole` with the
+/// same bytes.
+pub fn same_entries(part: &Path, whole: &Path) -> Result {
+    let open = |path: &Path| -> Result<zip::ZipArchive<std::fs::File>> {
+        let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", path.display()))
+    };
+    let read = |archive: &mut zip::ZipArchive<std::fs::File>, name: &str| -> Result<Vec<u8>> {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut archive.by_name(name).map_err(|e| format!("{name}: {e}"))?,
+            &mut bytes,
+        )
+        .map_err(|e| format!("{name}: {e}"))?;
+        Ok(bytes)
+    };
+    let (mut part_archive, mut whole_archive) = (open(part)?, open(whole)?);
+    let names: Vec<String> = part_archive
+        .file_names()
+        .filter(|name| !name.starts_with("documentation/"))
+        .map(String::from)
+        .collect();
+    for name in names {
+        if read(&mut part_archive, &name)? != read(&mut whole_archive, &name)? {
+            return Err(format!(
+                "{name} differs between {} and {}",
+                part.display(),
+                whole.display()
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// target/fmu/BrakeContact.fmu from both platforms' libraries.
 pub fn pack_distributable(linux: &LinuxLibrary, windows_library: &Path) -> Result<PathBuf> {
     pack(
@@ -122,8 +172,22 @@ fn host_platform() -> Result<(&'static str, &'static str)> {
 /// Packages `binaries` (path in the archive, file) with the description, the documentation,
 /// the icon and the presets into target/fmu/<file_stem>.fmu; returns its path.
 fn pack(description: &Path, binaries: &[(String, PathBuf)], file_stem: &str) -> Result<PathBuf> {
-    let target = root().join("target").join("fmu");
-    std::fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
+    pack_into(
+        &root().join("target").join("fmu"),
+        description,
+        binaries,
+        file_stem,
+    )
+}
+
+/// [`pack`] into `target` (with its working files: the page, the icon, the presets).
+fn pack_into(
+    target: &Path,
+    description: &Path,
+    binaries: &[(String, PathBuf)],
+    file_stem: &str,
+) -> Result<PathBuf> {
+    std::fs::create_dir_all(target).map_err(|e| format!("{}: {e}", target.display()))?;
     let fmu = target.join(format!("{file_stem}.fmu"));
     let partial = target.join(format!("{file_stem}.fmu.partial"));
     let resources = target.join("resources");

@@ -49,8 +49,8 @@ pub fn command(args: &[String]) -> Result {
     let Some(linux) = linux else {
         return run.summary();
     };
-    // The Windows library builds beside the next three phases: on a fresh machine zig spends
-    // two minutes on one core compiling the MinGW C runtime.
+    // The Windows library builds beside every phase up to the packaging: on a fresh machine
+    // zig spends two minutes on one core compiling the MinGW C runtime.
     let windows = {
         let library = linux.library.clone();
         std::thread::spawn(move || {
@@ -63,29 +63,45 @@ pub fn command(args: &[String]) -> Result {
         crate::run(cargo().args(RUST_TESTS).arg("--no-run"))?;
         crate::run(cargo().args(XTASK_TESTS).arg("--no-run"))
     });
-    let (windows, seconds) = windows
-        .join()
-        .map_err(|_| "the Windows build panicked".to_string())?;
-    let windows = run.record("Windows library (beside the three above)", seconds, windows);
-    let packaged = windows.and_then(|windows| {
-        run.phase("package the FMU (both platforms)", || {
-            fmu::pack_distributable(&linux, &windows)
-        })
+    // The Rust tests and memcheck load only the Linux library: they take an archive without
+    // the Windows one while it builds.
+    let linux_only = run.phase("package the FMU without win64 (for the Rust tests)", || {
+        fmu::pack_linux_only(&linux)
     });
-    if let (Some(fmu), Some(probe)) = (packaged, probe) {
+    if let (Some(linux_fmu), Some(probe)) = (&linux_only, &probe) {
         run.phase("cargo test (physics, C ABI, description)", || {
             crate::run(
                 cargo()
                     .args(RUST_TESTS)
-                    .env("BRAKE_CONTACT_FMU", &fmu)
-                    .env("BRAKE_CONTACT_PANIC_PROBE_SO", &probe),
+                    .env("BRAKE_CONTACT_FMU", linux_fmu)
+                    .env("BRAKE_CONTACT_PANIC_PROBE_SO", probe),
             )
         });
         run.phase("cargo test -p xtask (calibration, CSV corpus)", || {
             crate::run(cargo().args(XTASK_TESTS))
         });
-        run.needing("valgrind memcheck", &["valgrind"], || memcheck(&fmu));
-        run.needing_nightly_miri();
+        run.needing("valgrind memcheck", &["valgrind"], || memcheck(linux_fmu));
+    }
+    run.needing_nightly_miri();
+    let (windows, seconds) = windows
+        .join()
+        .map_err(|_| "the Windows build panicked".to_string())?;
+    let windows = run.record(
+        "Windows library (beside the phases above)",
+        seconds,
+        windows,
+    );
+    let packaged = windows.and_then(|windows| {
+        run.phase("package the FMU (both platforms)", || {
+            let fmu = fmu::pack_distributable(&linux, &windows)?;
+            match &linux_only {
+                Some(tested) => fmu::same_entries(tested, &fmu)?,
+                None => return Err("no Linux-only archive to compare with".into()),
+            }
+            Ok(fmu)
+        })
+    });
+    if let Some(fmu) = packaged {
         let junit = root().join("target").join("pytest.xml");
         run.phase(
             "pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)",
@@ -100,8 +116,18 @@ pub fn command(args: &[String]) -> Result {
     run.summary()
 }
 
-/// The crate's tests and benchmarks' harnesses, optimized like the packaged library.
-const RUST_TESTS: [&str; 5] = ["test", "--release", "--workspace", "--exclude", "xtask"];
+/// The crate's unit and integration tests and its examples, optimized like the packaged
+/// library (the crate has no doc tests).
+const RUST_TESTS: [&str; 8] = [
+    "test",
+    "--release",
+    "--workspace",
+    "--exclude",
+    "xtask",
+    "--lib",
+    "--tests",
+    "--examples",
+];
 /// xtask's own tests, in the profile `cargo xtask` itself is built in, which has compiled
 /// their dependencies.
 const XTASK_TESTS: [&str; 3] = ["test", "--package", "xtask"];
