@@ -96,8 +96,10 @@ fn load_step_force_ratio(p: ModelParams) -> f64 {
 /// falls by about a tenth, the same step brakes at −0.037·Fz, less than a fifth of that.
 #[test]
 fn a_load_step_at_held_spin_barely_brakes_with_the_mf_law() {
-    let mut eq9 = ModelParams::default();
-    eq9.kinematics = Kinematics::ConstantSpeed;
+    let eq9 = ModelParams {
+        kinematics: Kinematics::ConstantSpeed,
+        ..ModelParams::default()
+    };
     let with_eq9 = load_step_force_ratio(eq9);
     assert!((with_eq9 + 0.20).abs() < 0.01, "Eq. 9: Fx/Fz = {with_eq9}");
     let with_mf = load_step_force_ratio(mf_params());
