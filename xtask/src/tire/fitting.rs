@@ -65,7 +65,7 @@ pub struct Unknown {
 }
 
 impl Unknown {
-    fn to_theta(self, value: f64) -> f64 {
+    fn theta_of(self, value: f64) -> f64 {
         if self.logarithmic {
             value.ln()
         } else {
@@ -73,7 +73,7 @@ impl Unknown {
         }
     }
 
-    fn from_theta(self, theta: f64) -> f64 {
+    fn value_of(self, theta: f64) -> f64 {
         if self.logarithmic {
             theta.exp()
         } else {
@@ -308,7 +308,7 @@ impl Problem<'_> {
             .unknowns
             .iter()
             .enumerate()
-            .map(|(k, u)| u.from_theta(theta[k]))
+            .map(|(k, u)| u.value_of(theta[k]))
             .collect();
         let mut s = self.base;
         apply(&mut s, self.law, &values);
@@ -462,7 +462,7 @@ pub fn fit(
     }
     let theta = DVector::from_iterator(
         unknowns.len(),
-        initial.iter().zip(&unknowns).map(|(v, u)| u.to_theta(*v)),
+        initial.iter().zip(&unknowns).map(|(v, u)| u.theta_of(*v)),
     );
     let problem = Problem {
         base: *base,

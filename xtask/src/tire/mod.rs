@@ -42,7 +42,7 @@ pub fn kappa_grid() -> Vec<f64> {
 
 /// What the curves came from.
 pub enum Source {
-    Tir(Longitudinal),
+    Tir(Box<Longitudinal>),
     Csv,
 }
 
@@ -680,7 +680,7 @@ pub fn run(o: &Options) -> Result<Report> {
             }
         );
         (
-            Source::Tir(mf),
+            Source::Tir(Box::new(mf)),
             points,
             pressure_pa,
             what,
