@@ -3,9 +3,9 @@
     m·dV/dt = Fx                      (Fx < 0 when braking, ISO 8855)
     Fz      = m·g − k·m·ax, lagged    (a front wheel gains load while the car decelerates)
 
-k = 2·h_cg/L is the load-transfer factor of one front wheel of a car with CG height h_cg and
-wheelbase L (default h_cg = 0.55 m, L = 2.6 m, so k ≈ 0.42). The transfer passes a first-order
-lag for the pitch motion of the body.
+k = h_cg/L is the load-transfer factor, applied to the quarter car's own mass m, with CG height
+h_cg and wheelbase L (default h_cg = 0.55 m, L = 2.6 m, so k ≈ 0.21). The transfer passes a
+first-order lag for the pitch motion of the body.
 """
 
 from dataclasses import dataclass

@@ -3,8 +3,8 @@
     python scripts/sweep.py SPEC [--out DIR] [--scheduler ADDRESS] [--workers N] [--serial]
                                  [--fmu target/fmu/BrakeContact.fmu]
 
-SPEC is a TOML file (sweeps/abs_tuning.toml is the example; README "Parameter sweeps" documents
-the format). Without --scheduler the sweep starts a LocalCluster with one single-threaded
+SPEC is a TOML file (sweeps/abs_tuning.toml is the example; docs/sweeps.md documents the
+format). Without --scheduler the sweep starts a LocalCluster with one single-threaded
 worker per core; with it, the same sweep goes to an existing cluster (`dask scheduler` and
 `dask worker ADDRESS` on the machines). Each worker gets the FMU once and reuses one instance.
 Stops go out in batches; results land in DIR/results.parquet and DIR/results.csv, one row per
