@@ -27,7 +27,7 @@ tasks:
   fuzz [--seconds N] [TARGET ..]
                    coverage-guided fuzzing (cargo-fuzz, nightly) of the five targets in fuzz/,
                    N seconds each (default 600); new inputs land in fuzz/corpus/
-  sweep SPEC [--out DIR] [--scheduler ADDRESS] [--workers N]
+  sweep SPEC [--out DIR] [--scheduler ADDRESS] [--workers N] [--serial]
                    a parameter sweep of braking stops on Dask (scripts/sweep.py; sweeps/*.toml)
   steady [k=v ..]  print the steady solution for the Table 6 inputs as JSON
   fit <csv> --R0 m [--po Pa] [--name N] [--out DIR] [--json]
