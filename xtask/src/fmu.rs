@@ -6,7 +6,7 @@ use std::process::Stdio;
 
 use crate::{root, Result};
 
-const MODEL_IDENTIFIER: &str = "BrakeContact";
+use brake_contact::fmi::description::MODEL_IDENTIFIER;
 
 /// Builds both platforms' libraries and packages target/fmu/BrakeContact.fmu: the
 /// distributable unit.
