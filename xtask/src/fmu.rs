@@ -114,22 +114,10 @@ pub struct HostLibrary {
 /// distributable's build.
 pub fn build_host() -> Result<HostLibrary> {
     let (folder, extension) = host_platform()?;
-    let output = crate::cargo()
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "--package",
-            "brake-contact",
-            "--message-format=json-render-diagnostics",
-        ])
-        .stderr(Stdio::inherit())
-        .output()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !output.status.success() {
-        return Err("cargo build of the FMU library failed".into());
-    }
-    let (library, out_dir) = artifacts(&output.stdout, extension)?;
+    let (library, out_dir) = built(
+        crate::cargo().args(["build", "--release", "--lib", "--package", "brake-contact"]),
+        extension,
+    )?;
     Ok(HostLibrary {
         library,
         out_dir,
@@ -226,19 +214,10 @@ fn pack_into(
 /// shares the packaged build's target folder, and so its compiled dependencies; cargo puts
 /// the packaged library back in place at the next `package()`.
 pub fn panic_probe_library() -> Result<PathBuf> {
-    let output = zigbuild_command(&linux_target())?
-        .args([
-            "--features",
-            "panic-probe",
-            "--message-format=json-render-diagnostics",
-        ])
-        .stderr(Stdio::inherit())
-        .output()
-        .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
-    if !output.status.success() {
-        return Err("cargo zigbuild of the panic-probe library failed".into());
-    }
-    let (built, _) = artifacts(&output.stdout, "so")?;
+    let (built, _) = built(
+        zigbuild_command(&linux_target())?.args(["--features", "panic-probe"]),
+        "so",
+    )?;
     let folder = root().join("target").join("panic-probe");
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
     let probe = folder.join("libbrake_contact.so");
@@ -303,23 +282,17 @@ pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {
             .join("\n")
     );
     std::fs::write(&def, text).map_err(|e| format!("{}: {e}", def.display()))?;
-    let output = zigbuild_command(WINDOWS_TRIPLE)?
-        .arg("--target-dir")
-        .arg(&target_dir)
-        .arg("--message-format=json-render-diagnostics")
-        .env(
-            "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS",
-            format!("-C link-arg={}", def.display()),
-        )
-        .stderr(Stdio::inherit())
-        .output()
-        .map_err(|e| format!("cannot run cargo zigbuild: {e}"))?;
-    if !output.status.success() {
-        return Err(format!(
-            "cargo zigbuild of the FMU library for {WINDOWS_TRIPLE} failed"
-        ));
-    }
-    Ok(artifacts(&output.stdout, "dll")?.0)
+    let (library, _) = built(
+        zigbuild_command(WINDOWS_TRIPLE)?
+            .arg("--target-dir")
+            .arg(&target_dir)
+            .env(
+                "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS",
+                format!("-C link-arg={}", def.display()),
+            ),
+        "dll",
+    )?;
+    Ok(library)
 }
 
 /// PATH with `first` in front (zig comes from the venv).
@@ -374,15 +347,22 @@ fn zigbuild_command(target: &str) -> Result<std::process::Command> {
 /// The packaged library, reading the cdylib path and the build script's OUT_DIR from cargo's
 /// JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {
-    let output = zigbuild_command(&linux_target())?
+    built(&mut zigbuild_command(&linux_target())?, "so")
+}
+
+/// Runs a cargo build of the library (`cargo build` or `cargo zigbuild`, to be completed with
+/// the message format) and returns what [`artifacts`] finds in its messages.
+fn built(build: &mut std::process::Command, extension: &str) -> Result<(PathBuf, PathBuf)> {
+    let shown = format!("{build:?}");
+    let output = build
         .arg("--message-format=json-render-diagnostics")
         .stderr(Stdio::inherit())
         .output()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+        .map_err(|e| format!("cannot start {shown}: {e}"))?;
     if !output.status.success() {
-        return Err("cargo zigbuild of the FMU library failed".into());
+        return Err(format!("{shown} failed with {}", output.status));
     }
-    artifacts(&output.stdout, "so")
+    artifacts(&output.stdout, extension)
 }
 
 /// The library (the artifact with this extension) and the build script's OUT_DIR, from

@@ -80,7 +80,12 @@ pub fn command(args: &[String]) -> Result {
         run.phase("cargo test -p xtask (calibration, CSV corpus)", || {
             crate::run(cargo().args(XTASK_TESTS))
         });
-        run.needing("valgrind memcheck", &["valgrind"], || memcheck(linux_fmu));
+        run.needing(
+            "valgrind memcheck",
+            "valgrind",
+            "apt-get install valgrind",
+            || memcheck(linux_fmu),
+        );
     }
     run.needing_nightly_miri();
     let (windows, seconds) = windows
@@ -162,16 +167,18 @@ impl Run {
         value
     }
 
-    /// A phase that needs system tools: skipped (failed under --all) when one is missing.
-    fn needing(&mut self, name: &'static str, tools: &[&str], body: impl FnOnce() -> Result) {
-        match tools.iter().find(|t| !on_path(t)) {
-            None => {
-                self.phase(name, body);
-            }
-            Some(tool) => self.skip(
-                name,
-                format!("needs {tool}: apt-get install {}", debian_package(tool)),
-            ),
+    /// A phase that needs a system tool: skipped (failed under --all) when it is missing.
+    fn needing(
+        &mut self,
+        name: &'static str,
+        tool: &str,
+        install: &str,
+        body: impl FnOnce() -> Result,
+    ) {
+        if on_path(tool) {
+            self.phase(name, body);
+        } else {
+            self.skip(name, format!("needs {tool}: {install}"));
         }
     }
 
@@ -243,15 +250,6 @@ impl Run {
 fn on_path(tool: &str) -> bool {
     std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default())
         .any(|dir| dir.join(tool).is_file())
-}
-
-/// The Debian package that brings a tool (what .ci/run installs).
-fn debian_package(tool: &str) -> &str {
-    match tool {
-        "wine" => "wine64",
-        "x86_64-w64-mingw32-gcc" => "gcc-mingw-w64-x86-64",
-        other => other,
-    }
 }
 
 pub fn has_nightly() -> bool {
