@@ -8,12 +8,20 @@ use crate::{root, Result};
 
 use brake_contact::fmi::description::MODEL_IDENTIFIER;
 
-/// Builds both platforms' libraries and packages target/fmu/BrakeContact.fmu: the
-/// distributable unit.
+/// Builds every platform's library and packages target/fmu/BrakeContact.fmu, the
+/// distributable unit, and target/fmu/BrakeContact-aarch64-linux.fmu (see [`pack_aarch64`]);
+/// returns the distributable's path.
 pub fn package() -> Result<PathBuf> {
     let linux = build_linux()?;
-    let windows = build_windows(&linux.library)?;
-    pack_distributable(&linux, &windows)
+    let aarch64 = std::thread::spawn(build_aarch64);
+    let windows = build_windows(&linux.library);
+    let aarch64 = aarch64
+        .join()
+        .map_err(|_| "the aarch64 build panicked".to_string())?;
+    let (windows, aarch64) = (windows?, aarch64?);
+    let fmu = pack_distributable(&linux, &windows, &aarch64)?;
+    pack_aarch64(&linux, &aarch64)?;
+    Ok(fmu)
 }
 
 /// The Linux library, and the build script's output folder with the generated description.
@@ -84,8 +92,13 @@ pub fn same_entries(part: &Path, whole: &Path) -> Result {
     Ok(())
 }
 
-/// target/fmu/BrakeContact.fmu from both platforms' libraries.
-pub fn pack_distributable(linux: &LinuxLibrary, windows_library: &Path) -> Result<PathBuf> {
+/// target/fmu/BrakeContact.fmu from the three platforms' libraries: linux64 (x86-64), win64
+/// and, in the folder FMI 2.0.4 names for it, aarch64-linux.
+pub fn pack_distributable(
+    linux: &LinuxLibrary,
+    windows_library: &Path,
+    aarch64_library: &Path,
+) -> Result<PathBuf> {
     pack(
         &linux.out_dir.join("modelDescription.xml"),
         &[
@@ -97,8 +110,32 @@ pub fn pack_distributable(linux: &LinuxLibrary, windows_library: &Path) -> Resul
                 format!("binaries/win64/{MODEL_IDENTIFIER}.dll"),
                 windows_library.to_path_buf(),
             ),
+            (
+                format!("binaries/{AARCH64_FOLDER}/{MODEL_IDENTIFIER}.so"),
+                aarch64_library.to_path_buf(),
+            ),
         ],
         MODEL_IDENTIFIER,
+    )
+}
+
+/// The FMI 2.0.4 (and FMI 3.0) platform folder of 64-bit ARM Linux.
+pub const AARCH64_FOLDER: &str = "aarch64-linux";
+
+/// target/fmu/BrakeContact-aarch64-linux.fmu: the aarch64 library in binaries/linux64, where
+/// fmpy, FMI Library (and so libcosim) and fmi4c look for an FMI 2 library on an aarch64 host,
+/// and in binaries/aarch64-linux as well. The distributable's linux64 holds the x86-64 library,
+/// and one folder holds one library, so these importers need an archive of their own.
+pub fn pack_aarch64(linux: &LinuxLibrary, aarch64_library: &Path) -> Result<PathBuf> {
+    pack(
+        &linux.out_dir.join("modelDescription.xml"),
+        &["linux64", AARCH64_FOLDER].map(|folder| {
+            (
+                format!("binaries/{folder}/{MODEL_IDENTIFIER}.so"),
+                aarch64_library.to_path_buf(),
+            )
+        }),
+        &format!("{MODEL_IDENTIFIER}-{AARCH64_FOLDER}"),
     )
 }
 
@@ -186,10 +223,11 @@ fn pack_into(
     let index = target.join("index.html");
     let xml = std::fs::read_to_string(description)
         .map_err(|e| format!("{}: {e}", description.display()))?;
-    let platforms: Vec<&str> = binaries
+    let platforms = binaries
         .iter()
-        .filter_map(|(name, _)| name.split('/').nth(1))
-        .collect();
+        .map(|(name, library)| platform_label(name, library))
+        .collect::<Result<Vec<String>>>()?;
+    let platforms: Vec<&str> = platforms.iter().map(String::as_str).collect();
     std::fs::write(&index, crate::docs::index_html(&xml, &platforms)?)
         .map_err(|e| format!("{}: {e}", index.display()))?;
     let icon = target.join("model.png");
@@ -209,13 +247,54 @@ fn pack_into(
     Ok(fmu)
 }
 
+/// How the archive's page names the platform of `binaries/<folder>/<library>`: the folder, and
+/// for FMI 2.0's linux64 and win64, which say "64-bit" only, the machine from the library's
+/// ELF or PE header.
+fn platform_label(name_in_archive: &str, library: &Path) -> Result<String> {
+    let folder = name_in_archive
+        .split('/')
+        .nth(1)
+        .ok_or_else(|| format!("{name_in_archive} is not in binaries/<platform>/"))?;
+    if !["linux64", "win64"].contains(&folder) {
+        return Ok(folder.to_string());
+    }
+    let bytes = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+    let u16_at = |at: usize| {
+        bytes
+            .get(at..at + 2)
+            .map(|b| u16::from_le_bytes([b[0], b[1]]))
+    };
+    let machine = if bytes.starts_with(b"\x7fELF") {
+        u16_at(18) // e_machine
+    } else if bytes.starts_with(b"MZ") {
+        // The PE header's offset at 0x3c; its machine field follows the "PE\0\0" signature.
+        bytes
+            .get(0x3c..0x40)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+            .and_then(|pe| u16_at(pe + 4))
+    } else {
+        None
+    };
+    let machine = match machine {
+        Some(0x3e | 0x8664) => "x86-64",
+        Some(0xb7 | 0xaa64) => "aarch64",
+        _ => {
+            return Err(format!(
+                "{}: no known machine in its header",
+                library.display()
+            ))
+        }
+    };
+    Ok(format!("{folder} ({machine})"))
+}
+
 /// The test-only build with `--features panic-probe`, linked exactly like the packaged one
 /// (so that its unwinding is the packaged library's), copied to target/panic-probe/. It
 /// shares the packaged build's target folder, and so its compiled dependencies; cargo puts
 /// the packaged library back in place at the next `package()`.
 pub fn panic_probe_library() -> Result<PathBuf> {
     let (built, _) = built(
-        zigbuild_command(&linux_target())?.args(["--features", "panic-probe"]),
+        zigbuild_command(&glibc_target(X86_64_LINUX_TRIPLE))?.args(["--features", "panic-probe"]),
         "so",
     )?;
     let folder = root().join("target").join("panic-probe");
@@ -267,11 +346,7 @@ fn exported_symbols(library: &Path) -> Result<Vec<String>> {
 pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {
     ensure_rust_target(WINDOWS_TRIPLE)?;
     let exports = exported_symbols(linux_library)?;
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"))
-        .join("windows");
-    std::fs::create_dir_all(&target_dir).map_err(|e| format!("{}: {e}", target_dir.display()))?;
+    let target_dir = separate_target_dir("windows")?;
     let def = target_dir.join(format!("{MODEL_IDENTIFIER}.def"));
     let text = format!(
         "LIBRARY {MODEL_IDENTIFIER}\nEXPORTS\n{}\n",
@@ -295,6 +370,34 @@ pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {
     Ok(library)
 }
 
+/// The aarch64 Linux target, for glibc GLIBC_BASELINE like the x86-64 one.
+const AARCH64_TRIPLE: &str = "aarch64-unknown-linux-gnu";
+
+/// binaries/aarch64-linux: the crate for aarch64 Linux and glibc GLIBC_BASELINE with
+/// cargo-zigbuild, in a target folder of its own (`aarch64/` in cargo's) so that it can run
+/// beside the other builds; returns the library's path.
+pub fn build_aarch64() -> Result<PathBuf> {
+    ensure_rust_target(AARCH64_TRIPLE)?;
+    let target_dir = separate_target_dir("aarch64")?;
+    let (library, _) = built(
+        zigbuild_command(&glibc_target(AARCH64_TRIPLE))?
+            .arg("--target-dir")
+            .arg(&target_dir),
+        "so",
+    )?;
+    Ok(library)
+}
+
+/// `name/` in cargo's target folder, for a build that runs beside the others.
+fn separate_target_dir(name: &str) -> Result<PathBuf> {
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+        .join(name);
+    std::fs::create_dir_all(&target_dir).map_err(|e| format!("{}: {e}", target_dir.display()))?;
+    Ok(target_dir)
+}
+
 /// PATH with `first` in front (zig comes from the venv).
 fn path_with(first: &Path) -> Result<std::ffi::OsString> {
     std::env::join_paths(
@@ -308,7 +411,7 @@ fn path_with(first: &Path) -> Result<std::ffi::OsString> {
 /// The glibc the packaged library is linked against: old enough for RHEL 7 and Ubuntu 14.04
 /// and everything since. A build on the developer's own Debian would need glibc ≥ 2.34.
 const GLIBC_BASELINE: &str = "2.17";
-const HOST_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+const X86_64_LINUX_TRIPLE: &str = "x86_64-unknown-linux-gnu";
 
 /// cargo-zigbuild and zig, both from .venv (scripts/requirements/build.txt); returns the tool
 /// and the folder to put in front of PATH so that it finds zig.
@@ -321,9 +424,9 @@ fn zigbuild() -> Result<(PathBuf, PathBuf)> {
     Ok((bin.join("cargo-zigbuild"), bin))
 }
 
-/// The Linux target, for glibc GLIBC_BASELINE (cargo-zigbuild's `triple.version` form).
-fn linux_target() -> String {
-    format!("{HOST_TRIPLE}.{GLIBC_BASELINE}")
+/// A Linux target for glibc GLIBC_BASELINE (cargo-zigbuild's `triple.version` form).
+fn glibc_target(triple: &str) -> String {
+    format!("{triple}.{GLIBC_BASELINE}")
 }
 
 /// `cargo zigbuild --release --lib --package brake-contact --target TARGET`, to be completed.
@@ -347,7 +450,10 @@ fn zigbuild_command(target: &str) -> Result<std::process::Command> {
 /// The packaged library, reading the cdylib path and the build script's OUT_DIR from cargo's
 /// JSON messages.
 fn build() -> Result<(PathBuf, PathBuf)> {
-    built(&mut zigbuild_command(&linux_target())?, "so")
+    built(
+        &mut zigbuild_command(&glibc_target(X86_64_LINUX_TRIPLE))?,
+        "so",
+    )
 }
 
 /// Runs a cargo build of the library (`cargo build` or `cargo zigbuild`, to be completed with

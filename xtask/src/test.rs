@@ -49,13 +49,16 @@ pub fn command(args: &[String]) -> Result {
     let Some(linux) = linux else {
         return run.summary();
     };
-    // The Windows library builds beside every phase up to the packaging: on a fresh machine
-    // zig spends two minutes on one core compiling the MinGW C runtime.
-    let windows = {
+    // The Windows and aarch64 libraries build beside every phase up to the packaging, one
+    // after the other: on a fresh machine zig spends two minutes on one core compiling the
+    // MinGW C runtime, then compiles glibc's aarch64 stubs.
+    let other_platforms = {
         let library = linux.library.clone();
         std::thread::spawn(move || {
-            let start = Instant::now();
-            (fmu::build_windows(&library), start.elapsed().as_secs_f64())
+            (
+                timed(|| fmu::build_windows(&library)),
+                timed(fmu::build_aarch64),
+            )
         })
     };
     let probe = run.phase("panic-probe library", fmu::panic_probe_library);
@@ -88,23 +91,32 @@ pub fn command(args: &[String]) -> Result {
         );
     }
     run.needing_nightly_miri();
-    let (windows, seconds) = windows
+    let ((windows, windows_seconds), (aarch64, aarch64_seconds)) = other_platforms
         .join()
-        .map_err(|_| "the Windows build panicked".to_string())?;
+        .map_err(|_| "the Windows or aarch64 build panicked".to_string())?;
     let windows = run.record(
         "Windows library (beside the phases above)",
-        seconds,
+        windows_seconds,
         windows,
     );
-    let packaged = windows.and_then(|windows| {
-        run.phase("package the FMU (both platforms)", || {
-            let fmu = fmu::pack_distributable(&linux, &windows)?;
-            match &linux_only {
-                Some(tested) => fmu::same_entries(tested, &fmu)?,
-                None => return Err("no Linux-only archive to compare with".into()),
-            }
-            Ok(fmu)
-        })
+    let aarch64 = run.record(
+        "aarch64 Linux library (beside the phases above, after Windows)",
+        aarch64_seconds,
+        aarch64,
+    );
+    let packaged = windows.zip(aarch64).and_then(|(windows, aarch64)| {
+        run.phase(
+            "package the FMU (three platforms) and its aarch64 copy",
+            || {
+                let fmu = fmu::pack_distributable(&linux, &windows, &aarch64)?;
+                match &linux_only {
+                    Some(tested) => fmu::same_entries(tested, &fmu)?,
+                    None => return Err("no Linux-only archive to compare with".into()),
+                }
+                fmu::pack_aarch64(&linux, &aarch64)?;
+                Ok(fmu)
+            },
+        )
     });
     if let Some(fmu) = packaged {
         let junit = root().join("target").join("pytest.xml");
@@ -148,9 +160,8 @@ impl Run {
     /// Runs one phase, timed; its value when it passed.
     fn phase<T>(&mut self, name: &'static str, body: impl FnOnce() -> Result<T>) -> Option<T> {
         eprintln!("xtask test: {name}");
-        let start = Instant::now();
-        let result = body();
-        self.record(name, start.elapsed().as_secs_f64(), result)
+        let (result, seconds) = timed(body);
+        self.record(name, seconds, result)
     }
 
     /// Notes a phase that took `seconds`; its value when it passed.
@@ -245,6 +256,12 @@ impl Run {
             (n, _) => Err(format!("{n} phase(s) failed")),
         }
     }
+}
+
+/// `body`'s result and how many seconds it took.
+fn timed<T>(body: impl FnOnce() -> Result<T>) -> (Result<T>, f64) {
+    let start = Instant::now();
+    (body(), start.elapsed().as_secs_f64())
 }
 
 fn on_path(tool: &str) -> bool {
