@@ -19,6 +19,12 @@ TOOLS = {
     "chromium": (lambda: shutil.which("chromium"), "Chromium, to render the FMU's documentation",
                  "apt-get install chromium"),
     "valgrind": (lambda: shutil.which("valgrind"), "valgrind", "apt-get install valgrind"),
+    "qemu-aarch64": (lambda: shutil.which("qemu-aarch64"), "qemu-user, to run the aarch64 harness",
+                     "apt-get install qemu-user"),
+    "gcc-aarch64": (lambda: shutil.which("aarch64-linux-gnu-gcc")
+                    and os.path.exists("/usr/aarch64-linux-gnu/include/stdio.h"),
+                    "the aarch64 cross compiler and C library, to build the aarch64 harness",
+                    "apt-get install gcc-aarch64-linux-gnu libc6-dev-arm64-cross"),
 }
 
 

@@ -1,4 +1,4 @@
-"""The Windows binary of the packaged FMU, run for real: a C harness (tests/windows/lifecycle.c)
+"""The Windows binary of the packaged FMU, run for real: the C harness (tests/c/lifecycle.c)
 built with Debian's mingw-w64 loads binaries/win64/BrakeContact.dll under Wine; the same harness
 built for Linux loads binaries/linux64/BrakeContact.so. Both print every output as the hex of
 its bits, and the two transcripts must be identical.
@@ -10,16 +10,15 @@ It is a test shim and never ships in the FMU."""
 import os
 import pathlib
 import shutil
-import subprocess
 import zipfile
 
 import pytest
-from fmpy import read_model_description
 
+import harness
 from conftest import require
+from harness import run
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-HARNESS = ROOT / "tests" / "windows" / "lifecycle.c"
 STUB = ROOT / "tests" / "windows" / "bcryptprimitives.c"
 MINGW = "x86_64-w64-mingw32-gcc"
 # DLLs every Windows 10 and newer has (the UCRT's api sets included).
@@ -29,25 +28,14 @@ ALLOWED_IMPORTS = {
     "api-ms-win-crt-runtime-l1-1-0.dll", "api-ms-win-crt-stdio-l1-1-0.dll", "api-ms-win-crt-string-l1-1-0.dll",
     "api-ms-win-crt-private-l1-1-0.dll",
 }
-NAMES = ["Fz", "V", "omega", "Tb", "wheel.mode", "Fx", "mu", "slip", "omegaWheel", "omegaDot", "xC",
-         "adhesionFraction", "frictionPower"]
 
 
 @pytest.fixture(scope="module")
 def unpacked(fmu_path, tmp_path_factory):
-    where = tmp_path_factory.mktemp("windows")
-    with zipfile.ZipFile(fmu_path) as z:
-        z.extractall(where / "fmu")
-    return where
+    return harness.unpack(fmu_path, tmp_path_factory.mktemp("windows"))
 
 
-def run(cmd, **kw):
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=600, **kw)
-    assert done.returncode == 0, f"{cmd}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
-    return done.stdout
-
-
-def test_the_fmu_carries_both_platforms(fmu_path):
+def test_the_fmu_carries_both_x86_64_platforms(fmu_path):
     names = zipfile.ZipFile(fmu_path).namelist()
     assert "binaries/linux64/BrakeContact.so" in names
     assert "binaries/win64/BrakeContact.dll" in names
@@ -68,26 +56,12 @@ def test_the_dll_exports_the_34_functions_and_imports_only_windows_dlls(unpacked
 
 def test_windows_under_wine_gives_the_linux_bits(unpacked, fmu_path):
     require("wine", "mingw-w64")
-    md = read_model_description(fmu_path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    args = [md.guid] + [f"{n}={vr[n]}" for n in NAMES]
-    run([MINGW, "-O2", "-o", str(unpacked / "lifecycle.exe"), str(HARNESS)])
+    linux = harness.x86_64_transcript(unpacked / "fmu", unpacked, fmu_path)
+    harness.build(MINGW, unpacked / "lifecycle.exe")
     run([MINGW, "-O2", "-shared", "-o", str(unpacked / "bcryptprimitives.dll"), str(STUB), "-ladvapi32"])
-    run(["cc", "-O2", "-o", str(unpacked / "lifecycle"), str(HARNESS), "-ldl"])
     shutil.copy(unpacked / "fmu" / "binaries" / "win64" / "BrakeContact.dll", unpacked / "BrakeContact.dll")
-    linux = run([str(unpacked / "lifecycle"), str(unpacked / "fmu" / "binaries" / "linux64" / "BrakeContact.so"), *args])
     env = {**os.environ, "WINEPREFIX": str(unpacked / "wineprefix"), "WINEDEBUG": "-all",
            "WINEDLLOVERRIDES": "bcryptprimitives=n,b;mscoree,mshtml="}
+    args = harness.arguments(fmu_path)
     windows = run(["wine", "lifecycle.exe", "BrakeContact.dll", *args], cwd=unpacked, env=env).replace("\r\n", "\n")
-    assert linux.endswith("done\n") and windows.endswith("done\n"), windows[-500:]
-    assert "FAIL" not in windows
-    steps = [line for line in linux.splitlines() if line.startswith(("mode1 ", "mode2 "))]
-    assert len(steps) == 2 * 20 * 8, "1000 steps per wheel mode, every 50th printed"
-    assert windows == linux, next((a, b) for a, b in zip(linux.splitlines(), windows.splitlines()) if a != b)
-    # What the transcript shows: states restore bit for bit, bad values are refused.
-    lines = dict(line.rsplit(" ", 1) for line in linux.splitlines() if line.count(" ") >= 1)
-    for name in ("Fx", "omegaWheel"):
-        assert lines[f"run 119 {name}"] == lines[f"restored 119 {name}"] == lines[f"deserialized 119 {name}"]
-    assert lines["truncated status"] == lines["selector 3 status"] == "3"  # fmi2Error
-    assert lines["nan status"] == lines["huge status"] == "2"  # fmi2Discard
-    assert lines["Fz before"] == lines["Fz after"]
+    assert windows == linux, harness.first_difference(linux, windows)

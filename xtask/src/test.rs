@@ -121,7 +121,7 @@ pub fn command(args: &[String]) -> Result {
     if let Some(fmu) = packaged {
         let junit = root().join("target").join("pytest.xml");
         run.phase(
-            "pytest (fmpy, libcosim, ecos, Wine, Chromium, Dask)",
+            "pytest (fmpy, libcosim, ecos, Wine, qemu, Chromium, Dask)",
             || pytest(&fmu, &junit, all),
         );
         if let Some(skipped) = run.phase("pytest's report of what it skipped", || {
