@@ -307,19 +307,22 @@ pub fn panic_probe_library() -> Result<PathBuf> {
 /// The Windows target: the GNU ABI, linked by zig like the Linux build.
 pub const WINDOWS_TRIPLE: &str = "x86_64-pc-windows-gnu";
 
-/// Adds the Rust standard library for a target when rustup does not have it yet.
-fn ensure_rust_target(triple: &str) -> Result {
+/// Adds a rustup target or component (`kind` "target" or "component") when the toolchain does
+/// not have it yet: `rustup <kind> list --installed` names a target by its triple, a component
+/// by its name and the host's triple.
+pub fn ensure_rustup(kind: &str, name: &str) -> Result {
     let installed = std::process::Command::new("rustup")
-        .args(["target", "list", "--installed"])
+        .args([kind, "list", "--installed"])
         .output()
         .map_err(|e| format!("cannot run rustup: {e}"))?;
     if String::from_utf8_lossy(&installed.stdout)
         .lines()
-        .any(|l| l.trim() == triple)
+        .map(str::trim)
+        .any(|l| l == name || l.starts_with(&format!("{name}-")))
     {
         return Ok(());
     }
-    crate::run(std::process::Command::new("rustup").args(["target", "add", triple]))
+    crate::run(std::process::Command::new("rustup").args([kind, "add", name]))
 }
 
 /// The symbols a library exports (`nm -D --defined-only`).
@@ -344,7 +347,7 @@ fn exported_symbols(library: &Path) -> Result<Vec<String>> {
 /// builds in a target folder of its own (`windows/` in cargo's), so that it can run beside the
 /// other builds: on a fresh machine zig first compiles the MinGW C runtime, on one core.
 pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {
-    ensure_rust_target(WINDOWS_TRIPLE)?;
+    ensure_rustup("target", WINDOWS_TRIPLE)?;
     let exports = exported_symbols(linux_library)?;
     let target_dir = separate_target_dir("windows")?;
     let def = target_dir.join(format!("{MODEL_IDENTIFIER}.def"));
@@ -377,7 +380,7 @@ const AARCH64_TRIPLE: &str = "aarch64-unknown-linux-gnu";
 /// cargo-zigbuild, in a target folder of its own (`aarch64/` in cargo's) so that it can run
 /// beside the other builds; returns the library's path.
 pub fn build_aarch64() -> Result<PathBuf> {
-    ensure_rust_target(AARCH64_TRIPLE)?;
+    ensure_rustup("target", AARCH64_TRIPLE)?;
     let target_dir = separate_target_dir("aarch64")?;
     let (library, _) = built(
         zigbuild_command(&glibc_target(AARCH64_TRIPLE))?

@@ -61,6 +61,14 @@ pub fn command(args: &[String]) -> Result {
             )
         })
     };
+    run.phase("cargo fmt --check", || {
+        fmu::ensure_rustup("component", "rustfmt")?;
+        crate::run(cargo().args(["fmt", "--all", "--check"]))
+    });
+    run.phase("cargo clippy (every target, warnings denied)", || {
+        fmu::ensure_rustup("component", "clippy")?;
+        crate::run(cargo().args(CLIPPY))
+    });
     let probe = run.phase("panic-probe library", fmu::panic_probe_library);
     run.phase("compile the Rust tests", || {
         crate::run(cargo().args(RUST_TESTS).arg("--no-run"))?;
@@ -144,6 +152,16 @@ const RUST_TESTS: [&str; 8] = [
     "--lib",
     "--tests",
     "--examples",
+];
+/// Clippy on every crate and target of the workspace, in the dev profile (the developer's own
+/// `cargo clippy` shares its checked crates), every warning an error.
+const CLIPPY: [&str; 6] = [
+    "clippy",
+    "--workspace",
+    "--all-targets",
+    "--",
+    "-D",
+    "warnings",
 ];
 /// xtask's own tests, in the profile `cargo xtask` itself is built in, which has compiled
 /// their dependencies.
