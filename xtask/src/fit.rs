@@ -81,52 +81,117 @@ fn least_squares(
     Ok((beta, se, residual))
 }
 
+/// The paper's constants from footprint rows: C1, C2 ([`deflection_constants`]), A, B
+/// ([`length_constants`]), wc ([`mean_width`]), then the residuals of the fitted tire
+/// ([`Fit::with_residuals`]).
 pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result<Fit> {
+    let (c1, c2) = deflection_constants(rows, carcass_rigidity_pa)?;
+    let (a, b) = length_constants(rows, free_radius_m)?;
+    Fit {
+        c1,
+        c2,
+        a,
+        b,
+        wc: mean_width(rows),
+        free_radius_m,
+        carcass_rigidity_pa,
+        residuals: Vec::with_capacity(rows.len()),
+        rms_deflection_m: 0.0,
+        max_deflection_m: 0.0,
+        rms_length_m: 0.0,
+        max_length_m: 0.0,
+    }
+    .with_residuals(rows)
+}
+
+/// pa + po of a row: the stiffening in Eq. 2.
+fn stiffening(row: &Row, carcass_rigidity_pa: f64) -> f64 {
+    row.pressure_pa + carcass_rigidity_pa
+}
+
+/// C1, C2 of Eq. 2: the linear form's least squares as the start, Gauss–Newton on the
+/// deflection residuals, the standard errors from the last Jacobian.
+fn deflection_constants(rows: &[Row], carcass_rigidity_pa: f64) -> Result<(Estimate, Estimate)> {
+    let (c1, c2) = gauss_newton(
+        rows,
+        carcass_rigidity_pa,
+        linear_start(rows, carcass_rigidity_pa)?,
+    )?;
+    let (jacobian, residual) = deflection_jacobian(rows, carcass_rigidity_pa, c1, c2);
+    let (_, se_c, _) = least_squares(&jacobian, &residual)?;
+    Ok((
+        Estimate {
+            value: c1,
+            standard_error: se_c[0],
+        },
+        Estimate {
+            value: c2,
+            standard_error: se_c[1],
+        },
+    ))
+}
+
+/// Eq. 2 in its linear form, dR² = C1·Fz + C2·Fz·dR/(pa + po), by least squares; when that
+/// C1 is not positive, the mean dR²/Fz and C2 = 0.
+fn linear_start(rows: &[Row], carcass_rigidity_pa: f64) -> Result<(f64, f64)> {
     let n = rows.len();
-    let stiffening = |r: &Row| r.pressure_pa + carcass_rigidity_pa;
-    // Eq. 2, linear form: dR² = C1·Fz + C2·Fz·dR/(pa + po).
     let x = DMatrix::from_fn(n, 2, |i, j| {
         let r = &rows[i];
         if j == 0 {
             r.load_n
         } else {
-            r.load_n * r.deflection_m / stiffening(r)
+            r.load_n * r.deflection_m / stiffening(r, carcass_rigidity_pa)
         }
     });
     let y = DVector::from_fn(n, |i, _| rows[i].deflection_m.powi(2));
     let (start, _, _) = least_squares(&x, &y)?;
-    // Gauss–Newton on the deflection residuals, with step halving so that every step lowers
-    // the sum of squares and keeps C1 > 0 (Eq. 2 needs it).
+    if start[0] > 0.0 {
+        return Ok((start[0], start[1]));
+    }
+    let mean = rows
+        .iter()
+        .map(|r| r.deflection_m.powi(2) / r.load_n)
+        .sum::<f64>()
+        / n as f64;
+    Ok((mean, 0.0))
+}
+
+/// The Jacobian of Eq. 2's deflections with respect to (C1, C2) and the residuals, measured −
+/// model, at (c1, c2).
+fn deflection_jacobian(
+    rows: &[Row],
+    carcass_rigidity_pa: f64,
+    c1: f64,
+    c2: f64,
+) -> (DMatrix<f64>, DVector<f64>) {
+    let mut jacobian = DMatrix::zeros(rows.len(), 2);
+    let mut residual = DVector::zeros(rows.len());
+    for (i, r) in rows.iter().enumerate() {
+        let (d, d1, d2) = deflection(c1, c2, r.load_n, stiffening(r, carcass_rigidity_pa));
+        residual[i] = r.deflection_m - d;
+        jacobian[(i, 0)] = d1;
+        jacobian[(i, 1)] = d2;
+    }
+    (jacobian, residual)
+}
+
+/// Gauss–Newton on the deflection residuals from `start`, with step halving so that every step
+/// lowers the sum of squares and keeps C1 > 0 (Eq. 2 needs it).
+fn gauss_newton(rows: &[Row], carcass_rigidity_pa: f64, start: (f64, f64)) -> Result<(f64, f64)> {
     let sum_of_squares = |c1: f64, c2: f64| -> f64 {
         if !(c1 > 0.0 && c1.is_finite() && c2.is_finite()) {
             return f64::INFINITY;
         }
         rows.iter()
-            .map(|r| (r.deflection_m - deflection(c1, c2, r.load_n, stiffening(r)).0).powi(2))
+            .map(|r| {
+                let model = deflection(c1, c2, r.load_n, stiffening(r, carcass_rigidity_pa)).0;
+                (r.deflection_m - model).powi(2)
+            })
             .sum()
     };
-    let (mut c1, mut c2) = if start[0] > 0.0 {
-        (start[0], start[1])
-    } else {
-        let mean = rows
-            .iter()
-            .map(|r| r.deflection_m.powi(2) / r.load_n)
-            .sum::<f64>()
-            / n as f64;
-        (mean, 0.0)
-    };
-    let mut jacobian = DMatrix::zeros(n, 2);
-    let mut residual = DVector::zeros(n);
-    let fill = |c1: f64, c2: f64, jacobian: &mut DMatrix<f64>, residual: &mut DVector<f64>| {
-        for (i, r) in rows.iter().enumerate() {
-            let (d, d1, d2) = deflection(c1, c2, r.load_n, stiffening(r));
-            residual[i] = r.deflection_m - d;
-            jacobian[(i, 0)] = d1;
-            jacobian[(i, 1)] = d2;
-        }
-    };
+    let (mut c1, mut c2) = start;
     for _ in 0..100 {
-        fill(c1, c2, &mut jacobian, &mut residual);
+        let (jacobian, residual) = deflection_jacobian(rows, carcass_rigidity_pa, c1, c2);
         let (step, _, _) = least_squares(&jacobian, &residual)?;
         let current = sum_of_squares(c1, c2);
         let mut scale = 1.0;
@@ -149,9 +214,13 @@ pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result
             "the deflection fit did not converge (C1 = {c1}, C2 = {c2})"
         ));
     }
-    fill(c1, c2, &mut jacobian, &mut residual);
-    let (_, se_c, _) = least_squares(&jacobian, &residual)?;
-    // Eq. 4–5: k from each footprint, then k = A − B·dR.
+    Ok((c1, c2))
+}
+
+/// A, B of Eq. 4–5: k = sqrt((lc/2)² + (R0 − dR)²)/R0 from each footprint, then k = A − B·dR
+/// by least squares.
+fn length_constants(rows: &[Row], free_radius_m: f64) -> Result<(Estimate, Estimate)> {
+    let n = rows.len();
     let x = DMatrix::from_fn(
         n,
         2,
@@ -163,65 +232,64 @@ pub fn fit(rows: &[Row], free_radius_m: f64, carcass_rigidity_pa: f64) -> Result
             / free_radius_m
     });
     let (ab, se_ab, _) = least_squares(&x, &k)?;
-    let widths: Vec<f64> = rows.iter().map(|r| r.width_m).collect();
-    let mean_width = widths.iter().sum::<f64>() / n as f64;
-    let sd = (widths.iter().map(|w| (w - mean_width).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
-    let mut fit = Fit {
-        c1: Estimate {
-            value: c1,
-            standard_error: se_c[0],
-        },
-        c2: Estimate {
-            value: c2,
-            standard_error: se_c[1],
-        },
-        a: Estimate {
+    Ok((
+        Estimate {
             value: ab[0],
             standard_error: se_ab[0],
         },
-        b: Estimate {
+        Estimate {
             value: ab[1],
             standard_error: se_ab[1],
         },
-        wc: Estimate {
-            value: mean_width,
-            standard_error: sd / (n as f64).sqrt(),
-        },
-        free_radius_m,
-        carcass_rigidity_pa,
-        residuals: Vec::with_capacity(n),
-        rms_deflection_m: 0.0,
-        max_deflection_m: 0.0,
-        rms_length_m: 0.0,
-        max_length_m: 0.0,
-    };
-    // Residuals of the fitted tire through the physics core's own Eq. 2 and Eq. 3.
-    let tire = fit.tire();
-    for r in rows {
-        let d = tire
-            .deflection_m(r.load_n, r.pressure_pa)
-            .map_err(|e| format!("line {}: {e}", r.line))?;
-        let l = tire
-            .contact_length_m(r.deflection_m)
-            .map_err(|e| format!("line {}: {e}", r.line))?;
-        fit.residuals
-            .push((r.line, d - r.deflection_m, l - r.length_m));
+    ))
+}
+
+/// wc: the mean contact width, with the standard error of the mean.
+fn mean_width(rows: &[Row]) -> Estimate {
+    let n = rows.len();
+    let widths: Vec<f64> = rows.iter().map(|r| r.width_m).collect();
+    let mean_width = widths.iter().sum::<f64>() / n as f64;
+    let sd = (widths.iter().map(|w| (w - mean_width).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+    Estimate {
+        value: mean_width,
+        standard_error: sd / (n as f64).sqrt(),
     }
-    let rms = |v: &dyn Fn(&(usize, f64, f64)) -> f64| {
-        (fit.residuals.iter().map(|r| v(r).powi(2)).sum::<f64>() / n as f64).sqrt()
-    };
-    let max = |v: &dyn Fn(&(usize, f64, f64)) -> f64| {
-        fit.residuals.iter().map(|r| v(r).abs()).fold(0.0, f64::max)
-    };
-    let (rms_d, max_d, rms_l, max_l) = (rms(&|r| r.1), max(&|r| r.1), rms(&|r| r.2), max(&|r| r.2));
-    fit.rms_deflection_m = rms_d;
-    fit.max_deflection_m = max_d;
-    fit.rms_length_m = rms_l;
-    fit.max_length_m = max_l;
-    Ok(fit)
 }
 
 impl Fit {
+    /// This fit with each row's residuals, through the physics core's own Eq. 2 and Eq. 3,
+    /// and their rms and largest magnitudes.
+    fn with_residuals(mut self, rows: &[Row]) -> Result<Fit> {
+        let tire = self.tire();
+        for r in rows {
+            let d = tire
+                .deflection_m(r.load_n, r.pressure_pa)
+                .map_err(|e| format!("line {}: {e}", r.line))?;
+            let l = tire
+                .contact_length_m(r.deflection_m)
+                .map_err(|e| format!("line {}: {e}", r.line))?;
+            self.residuals
+                .push((r.line, d - r.deflection_m, l - r.length_m));
+        }
+        let n = rows.len();
+        let rms = |v: &dyn Fn(&(usize, f64, f64)) -> f64| {
+            (self.residuals.iter().map(|r| v(r).powi(2)).sum::<f64>() / n as f64).sqrt()
+        };
+        let max = |v: &dyn Fn(&(usize, f64, f64)) -> f64| {
+            self.residuals
+                .iter()
+                .map(|r| v(r).abs())
+                .fold(0.0, f64::max)
+        };
+        let (rms_d, max_d, rms_l, max_l) =
+            (rms(&|r| r.1), max(&|r| r.1), rms(&|r| r.2), max(&|r| r.2));
+        self.rms_deflection_m = rms_d;
+        self.max_deflection_m = max_d;
+        self.rms_length_m = rms_l;
+        self.max_length_m = max_l;
+        Ok(self)
+    }
+
     /// The fitted tire, as the physics core takes it.
     pub fn tire(&self) -> brake_contact::physics::TireParams {
         brake_contact::physics::TireParams {
@@ -505,72 +573,76 @@ pub fn write_presets(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(written)
 }
 
-/// The command line.
-pub fn command(args: &[String]) -> Result {
-    let mut csv = None;
-    let mut radius = None;
-    let mut po = 0.0;
-    let mut name = None;
-    let mut out = PathBuf::from(".");
-    let mut json = false;
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |flag: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{flag} needs a value"))
-        };
-        match a.as_str() {
-            "--R0" => {
-                radius = Some(
-                    value("--R0")?
+/// `cargo xtask fit`'s arguments.
+struct Options {
+    csv: PathBuf,
+    radius_m: f64,
+    carcass_rigidity_pa: f64,
+    name: String,
+    out: PathBuf,
+    json: bool,
+}
+
+impl Options {
+    fn parse(args: &[String]) -> Result<Options> {
+        let mut csv = None;
+        let mut radius = None;
+        let mut po = 0.0;
+        let mut name = None;
+        let mut out = PathBuf::from(".");
+        let mut json = false;
+        let mut it = args.iter();
+        while let Some(a) = it.next() {
+            let mut value = |flag: &str| crate::flag_value(&mut it, flag);
+            match a.as_str() {
+                "--R0" => {
+                    radius = Some(
+                        value("--R0")?
+                            .parse::<f64>()
+                            .map_err(|e| format!("--R0: {e}"))?,
+                    )
+                }
+                "--po" => {
+                    po = value("--po")?
                         .parse::<f64>()
-                        .map_err(|e| format!("--R0: {e}"))?,
-                )
+                        .map_err(|e| format!("--po: {e}"))?
+                }
+                "--name" => name = Some(value("--name")?),
+                "--out" => out = PathBuf::from(value("--out")?),
+                "--json" => json = true,
+                other if csv.is_none() && !other.starts_with("--") => {
+                    csv = Some(PathBuf::from(other))
+                }
+                other => return Err(format!("unexpected argument {other:?}")),
             }
-            "--po" => {
-                po = value("--po")?
-                    .parse::<f64>()
-                    .map_err(|e| format!("--po: {e}"))?
-            }
-            "--name" => name = Some(value("--name")?),
-            "--out" => out = PathBuf::from(value("--out")?),
-            "--json" => json = true,
-            other if csv.is_none() && !other.starts_with("--") => csv = Some(PathBuf::from(other)),
-            other => return Err(format!("unexpected argument {other:?}")),
         }
+        let csv = csv.ok_or("usage: cargo xtask fit <measurements.csv> --R0 <m> [--po Pa] [--name NAME] [--out DIR] [--json]")?;
+        let radius_m = radius
+            .ok_or("--R0 <m>: the free radius is needed for the contact-length fit (Eq. 3)")?;
+        let name = name.unwrap_or_else(|| {
+            csv.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "tire".into())
+        });
+        Ok(Options {
+            csv,
+            radius_m,
+            carcass_rigidity_pa: po,
+            name,
+            out,
+            json,
+        })
     }
-    let csv = csv.ok_or("usage: cargo xtask fit <measurements.csv> --R0 <m> [--po Pa] [--name NAME] [--out DIR] [--json]")?;
-    let radius =
-        radius.ok_or("--R0 <m>: the free radius is needed for the contact-length fit (Eq. 3)")?;
-    let name = name.unwrap_or_else(|| {
-        csv.file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "tire".into())
-    });
-    let rows = read_csv(&csv)?;
-    let fit = fit(&rows, radius, po)?;
-    if json {
-        let tire = fit.tire();
-        let predicted: Vec<_> = rows
-            .iter()
-            .map(|r| {
-                let d = tire
-                    .deflection_m(r.load_n, r.pressure_pa)
-                    .unwrap_or(f64::NAN);
-                let l = tire.contact_length_m(d).unwrap_or(f64::NAN);
-                serde_json::json!({"pa": r.pressure_pa, "Fz": r.load_n, "dR": d, "lc": l})
-            })
-            .collect();
-        let parameters: serde_json::Map<_, _> = fit
-            .parameters()
-            .iter()
-            .map(|(n, v, _)| (n.to_string(), serde_json::json!(v)))
-            .collect();
-        println!(
-            "{}",
-            serde_json::json!({"parameters": parameters, "predicted": predicted, "rms_deflection_m": fit.rms_deflection_m})
-        );
+}
+
+/// The command line: the fit's report (text, or JSON with each row's prediction), then the
+/// parameter files, unless the model does not describe the data.
+pub fn command(args: &[String]) -> Result {
+    let o = Options::parse(args)?;
+    let rows = read_csv(&o.csv)?;
+    let fit = fit(&rows, o.radius_m, o.carcass_rigidity_pa)?;
+    if o.json {
+        println!("{}", fit.json(&rows));
     } else {
         print!("{}", fit.report());
     }
@@ -587,9 +659,32 @@ pub fn command(args: &[String]) -> Result {
             worst.join(", ")
         ));
     }
-    let [ssv, txt] = write_parameter_files(&fit.parameter_set(), &out, &name)?;
+    let [ssv, txt] = write_parameter_files(&fit.parameter_set(), &o.out, &o.name)?;
     eprintln!("xtask: wrote {} and {}", ssv.display(), txt.display());
     Ok(())
+}
+
+impl Fit {
+    /// The parameters and each row's predicted deflection and length, as JSON.
+    fn json(&self, rows: &[Row]) -> serde_json::Value {
+        let tire = self.tire();
+        let predicted: Vec<_> = rows
+            .iter()
+            .map(|r| {
+                let d = tire
+                    .deflection_m(r.load_n, r.pressure_pa)
+                    .unwrap_or(f64::NAN);
+                let l = tire.contact_length_m(d).unwrap_or(f64::NAN);
+                serde_json::json!({"pa": r.pressure_pa, "Fz": r.load_n, "dR": d, "lc": l})
+            })
+            .collect();
+        let parameters: serde_json::Map<_, _> = self
+            .parameters()
+            .iter()
+            .map(|(n, v, _)| (n.to_string(), serde_json::json!(v)))
+            .collect();
+        serde_json::json!({"parameters": parameters, "predicted": predicted, "rms_deflection_m": self.rms_deflection_m})
+    }
 }
 
 #[cfg(test)]

@@ -84,6 +84,13 @@ pub fn run(cmd: &mut Command) -> Result {
     }
 }
 
+/// The value that follows `flag` on the command line.
+pub fn flag_value(rest: &mut std::slice::Iter<'_, String>, flag: &str) -> Result<String> {
+    rest.next()
+        .cloned()
+        .ok_or_else(|| format!("{flag} needs a value"))
+}
+
 /// `cargo` (the one running xtask), in the workspace root.
 pub fn cargo() -> Command {
     let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));

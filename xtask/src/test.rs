@@ -3,7 +3,7 @@
 //! ends with a summary of what ran, what was skipped and why. `--all` (what CI runs) makes
 //! any skip a failure.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
@@ -49,96 +49,31 @@ pub fn command(args: &[String]) -> Result {
     let Some(linux) = linux else {
         return run.summary();
     };
-    // The Windows and aarch64 libraries build beside every phase up to the packaging, one
-    // after the other: on a fresh machine zig spends two minutes on one core compiling the
-    // MinGW C runtime, then compiles glibc's aarch64 stubs.
-    let other_platforms = {
-        let library = linux.library.clone();
-        std::thread::spawn(move || {
-            (
-                timed(|| fmu::build_windows(&library)),
-                timed(fmu::build_aarch64),
-            )
-        })
-    };
-    run.phase("cargo fmt --check", || {
-        fmu::ensure_rustup("component", "rustfmt")?;
-        crate::run(cargo().args(["fmt", "--all", "--check"]))
-    });
-    run.phase("cargo clippy (every target, warnings denied)", || {
-        fmu::ensure_rustup("component", "clippy")?;
-        crate::run(cargo().args(CLIPPY))
-    });
-    let probe = run.phase("panic-probe library", fmu::panic_probe_library);
-    run.phase("compile the Rust tests", || {
-        crate::run(cargo().args(RUST_TESTS).arg("--no-run"))?;
-        crate::run(cargo().args(XTASK_TESTS).arg("--no-run"))
-    });
-    // The Rust tests and memcheck load only the Linux library: they take an archive without
-    // the Windows one while it builds.
-    let linux_only = run.phase("package the FMU without win64 (for the Rust tests)", || {
-        fmu::pack_linux_only(&linux)
-    });
-    if let (Some(linux_fmu), Some(probe)) = (&linux_only, &probe) {
-        run.phase("cargo test (physics, C ABI, description)", || {
-            crate::run(
-                cargo()
-                    .args(RUST_TESTS)
-                    .env("BRAKE_CONTACT_FMU", linux_fmu)
-                    .env("BRAKE_CONTACT_PANIC_PROBE_SO", probe),
-            )
-        });
-        run.phase("cargo test -p xtask (calibration, CSV corpus)", || {
-            crate::run(cargo().args(XTASK_TESTS))
-        });
-        run.needing(
-            "valgrind memcheck",
-            "valgrind",
-            "apt-get install valgrind",
-            || memcheck(linux_fmu),
-        );
-    }
+    let other_platforms = build_other_platforms(&linux);
+    run.lints();
+    let linux_only = run.rust_tests(&linux);
     run.needing_nightly_miri();
-    let ((windows, windows_seconds), (aarch64, aarch64_seconds)) = other_platforms
-        .join()
-        .map_err(|_| "the Windows or aarch64 build panicked".to_string())?;
-    let windows = run.record(
-        "Windows library (beside the phases above)",
-        windows_seconds,
-        windows,
-    );
-    let aarch64 = run.record(
-        "aarch64 Linux library (beside the phases above, after Windows)",
-        aarch64_seconds,
-        aarch64,
-    );
-    let packaged = windows.zip(aarch64).and_then(|(windows, aarch64)| {
-        run.phase(
-            "package the FMU (three platforms) and its aarch64 copy",
-            || {
-                let fmu = fmu::pack_distributable(&linux, &windows, &aarch64)?;
-                match &linux_only {
-                    Some(tested) => fmu::same_entries(tested, &fmu)?,
-                    None => return Err("no Linux-only archive to compare with".into()),
-                }
-                fmu::pack_aarch64(&linux, &aarch64)?;
-                Ok(fmu)
-            },
-        )
-    });
-    if let Some(fmu) = packaged {
-        let junit = root().join("target").join("pytest.xml");
-        run.phase(
-            "pytest (fmpy, libcosim, ecos, Wine, qemu, Chromium, Dask)",
-            || pytest(&fmu, &junit, all),
-        );
-        if let Some(skipped) = run.phase("pytest's report of what it skipped", || {
-            skipped_tests(&junit)
-        }) {
-            run.skipped_tests = skipped;
-        }
+    let (windows, aarch64) = run.other_platforms(other_platforms)?;
+    if let Some(fmu) = run.package(&linux, linux_only, windows.zip(aarch64)) {
+        run.pytest(&fmu);
     }
     run.summary()
+}
+
+/// The Windows and aarch64 libraries, each with its build's seconds.
+type OtherPlatforms = ((Result<PathBuf>, f64), (Result<PathBuf>, f64));
+
+/// Starts the Windows and aarch64 builds, one after the other beside every phase up to the
+/// packaging: on a fresh machine zig spends two minutes on one core compiling the MinGW C
+/// runtime, then compiles glibc's aarch64 stubs.
+fn build_other_platforms(linux: &fmu::LinuxLibrary) -> std::thread::JoinHandle<OtherPlatforms> {
+    let library = linux.library.clone();
+    std::thread::spawn(move || {
+        (
+            timed(|| fmu::build_windows(&library)),
+            timed(fmu::build_aarch64),
+        )
+    })
 }
 
 /// The crate's unit and integration tests and its examples, optimized like the packaged
@@ -175,6 +110,106 @@ struct Run {
 }
 
 impl Run {
+    /// cargo fmt's check and clippy, with the components added when rustup lacks them.
+    fn lints(&mut self) {
+        self.phase("cargo fmt --check", || {
+            fmu::ensure_rustup("component", "rustfmt")?;
+            run(cargo().args(["fmt", "--all", "--check"]))
+        });
+        self.phase("cargo clippy (every target, warnings denied)", || {
+            fmu::ensure_rustup("component", "clippy")?;
+            run(cargo().args(CLIPPY))
+        });
+    }
+
+    /// The Rust tests and memcheck, on an archive with the Linux library alone (they load only
+    /// that one, and the others are still building); returns that archive.
+    fn rust_tests(&mut self, linux: &fmu::LinuxLibrary) -> Option<PathBuf> {
+        let probe = self.phase("panic-probe library", fmu::panic_probe_library);
+        self.phase("compile the Rust tests", || {
+            run(cargo().args(RUST_TESTS).arg("--no-run"))?;
+            run(cargo().args(XTASK_TESTS).arg("--no-run"))
+        });
+        let linux_only = self.phase("package the FMU without win64 (for the Rust tests)", || {
+            fmu::pack_linux_only(linux)
+        });
+        if let (Some(linux_fmu), Some(probe)) = (&linux_only, &probe) {
+            self.phase("cargo test (physics, C ABI, description)", || {
+                run(cargo()
+                    .args(RUST_TESTS)
+                    .env("BRAKE_CONTACT_FMU", linux_fmu)
+                    .env("BRAKE_CONTACT_PANIC_PROBE_SO", probe))
+            });
+            self.phase("cargo test -p xtask (calibration, CSV corpus)", || {
+                run(cargo().args(XTASK_TESTS))
+            });
+            self.needing(
+                "valgrind memcheck",
+                "valgrind",
+                "apt-get install valgrind",
+                || memcheck(linux_fmu),
+            );
+        }
+        linux_only
+    }
+
+    /// Waits for the Windows and aarch64 builds and records them: the libraries that built.
+    fn other_platforms(
+        &mut self,
+        builds: std::thread::JoinHandle<OtherPlatforms>,
+    ) -> Result<(Option<PathBuf>, Option<PathBuf>)> {
+        let ((windows, windows_seconds), (aarch64, aarch64_seconds)) = builds
+            .join()
+            .map_err(|_| "the Windows or aarch64 build panicked".to_string())?;
+        let windows = self.record(
+            "Windows library (beside the phases above)",
+            windows_seconds,
+            windows,
+        );
+        let aarch64 = self.record(
+            "aarch64 Linux library (beside the phases above, after Windows)",
+            aarch64_seconds,
+            aarch64,
+        );
+        Ok((windows, aarch64))
+    }
+
+    /// The distributable from the three platforms' libraries (the Linux-only archive the Rust
+    /// tests ran on must be part of it) and its aarch64 copy; returns the distributable.
+    fn package(
+        &mut self,
+        linux: &fmu::LinuxLibrary,
+        linux_only: Option<PathBuf>,
+        windows_and_aarch64: Option<(PathBuf, PathBuf)>,
+    ) -> Option<PathBuf> {
+        let (windows, aarch64) = windows_and_aarch64?;
+        self.phase(
+            "package the FMU (three platforms) and its aarch64 copy",
+            || {
+                let fmu = fmu::pack_distributable(linux, &windows, &aarch64)?;
+                let tested = linux_only.ok_or("no Linux-only archive to compare with")?;
+                fmu::same_entries(&tested, &fmu)?;
+                fmu::pack_aarch64(linux, &aarch64)?;
+                Ok(fmu)
+            },
+        )
+    }
+
+    /// The pytest suite on the distributable, and its report of what it skipped.
+    fn pytest(&mut self, fmu: &Path) {
+        let junit = root().join("target").join("pytest.xml");
+        let all = self.all;
+        self.phase(
+            "pytest (fmpy, libcosim, ecos, Wine, qemu, Chromium, Dask)",
+            || pytest(fmu, &junit, all),
+        );
+        if let Some(skipped) = self.phase("pytest's report of what it skipped", || {
+            skipped_tests(&junit)
+        }) {
+            self.skipped_tests = skipped;
+        }
+    }
+
     /// Runs one phase, timed; its value when it passed.
     fn phase<T>(&mut self, name: &'static str, body: impl FnOnce() -> Result<T>) -> Option<T> {
         eprintln!("xtask test: {name}");

@@ -44,85 +44,14 @@ pub fn parse_csv(text: &str) -> Result<Vec<Point>, String> {
         .headers()
         .map_err(|e| format!("line 1: {e}"))?
         .clone();
-    let mut index = [usize::MAX; 5];
-    let mut factor = [0.0; 5];
-    let mut is_kappa = false;
-    for (i, field) in header.iter().enumerate() {
-        let (name, unit) = name_and_unit(field, "Fx [N]")?;
-        let Some(k) = COLUMNS.iter().position(|(_, keys)| {
-            keys.iter()
-                .any(|key| name == *key || name.starts_with(&format!("{key} ")))
-        }) else {
-            return Err(format!(
-                "line 1: unknown column {field:?}; expected slip (or kappa), load, speed, pressure, Fx"
-            ));
-        };
-        if index[k] != usize::MAX {
-            return Err(format!("line 1: two {} columns", COLUMNS[k].0));
-        }
-        let kind = COLUMNS[k].0;
-        factor[k] = unit_factor(kind, unit)
-            .ok_or_else(|| format!("line 1: unit {unit:?} is not one for {kind}"))?;
-        if k == 0 {
-            is_kappa = name.starts_with("kappa");
-        }
-        index[k] = i;
-    }
-    if let Some(k) = index.iter().position(|&i| i == usize::MAX) {
-        return Err(format!("line 1: no {} column", COLUMNS[k].0));
-    }
+    let layout = Layout::of(&header)?;
     let mut points = Vec::new();
     for record in reader.records() {
         let record = record.map_err(|e| {
             let line = e.position().map_or(0, |p| p.line());
             format!("line {line}: {e}")
         })?;
-        let line = record.position().map_or(0, |p| p.line() as usize);
-        let mut v = [0.0; 5];
-        for k in 0..5 {
-            let (raw, x) = number(&record, index[k], COLUMNS[k].0, line)?;
-            if !x.is_finite() {
-                return Err(format!(
-                    "line {line}: {} value {raw:?} is not finite",
-                    COLUMNS[k].0
-                ));
-            }
-            v[k] = x * factor[k];
-        }
-        let [slip, load, speed, pressure, fx] = v;
-        for (what, x) in [("load", load), ("speed", speed), ("pressure", pressure)] {
-            if x <= 0.0 {
-                return Err(format!("line {line}: the {what} must be positive, got {x}"));
-            }
-        }
-        // κ from the brake slip s: κ = −s braking (V ≥ ω·re), κ = −s/(1 + s) driving.
-        let kappa = if is_kappa {
-            if slip < -1.0 {
-                return Err(format!(
-                    "line {line}: kappa {slip} < −1 would spin the wheel backwards"
-                ));
-            }
-            slip
-        } else {
-            if !(-1.0 < slip && slip <= 1.0) {
-                return Err(format!(
-                    "line {line}: slip {slip} is outside (−1, 1] (1 is a locked wheel)"
-                ));
-            }
-            if slip >= 0.0 {
-                -slip
-            } else {
-                -slip / (1.0 + slip)
-            }
-        };
-        points.push(Point {
-            line: Some(line),
-            load_n: load,
-            pressure_pa: pressure,
-            speed_m_per_s: speed,
-            kappa,
-            fx_n: fx,
-        });
+        points.push(layout.point(&record)?);
     }
     if points.len() < 8 {
         return Err(format!(
@@ -131,6 +60,104 @@ pub fn parse_csv(text: &str) -> Result<Vec<Point>, String> {
         ));
     }
     Ok(points)
+}
+
+/// Where the header puts each of [`COLUMNS`], its unit's factor to SI, and whether the slip
+/// column is κ.
+struct Layout {
+    index: [usize; 5],
+    factor: [f64; 5],
+    is_kappa: bool,
+}
+
+impl Layout {
+    fn of(header: &csv::StringRecord) -> Result<Layout, String> {
+        let mut index = [usize::MAX; 5];
+        let mut factor = [0.0; 5];
+        let mut is_kappa = false;
+        for (i, field) in header.iter().enumerate() {
+            let (name, unit) = name_and_unit(field, "Fx [N]")?;
+            let Some(k) = COLUMNS.iter().position(|(_, keys)| {
+                keys.iter()
+                    .any(|key| name == *key || name.starts_with(&format!("{key} ")))
+            }) else {
+                return Err(format!(
+                    "line 1: unknown column {field:?}; expected slip (or kappa), load, speed, pressure, Fx"
+                ));
+            };
+            if index[k] != usize::MAX {
+                return Err(format!("line 1: two {} columns", COLUMNS[k].0));
+            }
+            let kind = COLUMNS[k].0;
+            factor[k] = unit_factor(kind, unit)
+                .ok_or_else(|| format!("line 1: unit {unit:?} is not one for {kind}"))?;
+            if k == 0 {
+                is_kappa = name.starts_with("kappa");
+            }
+            index[k] = i;
+        }
+        if let Some(k) = index.iter().position(|&i| i == usize::MAX) {
+            return Err(format!("line 1: no {} column", COLUMNS[k].0));
+        }
+        Ok(Layout {
+            index,
+            factor,
+            is_kappa,
+        })
+    }
+
+    /// One row as a point: finite values, positive load, speed and pressure, κ from the slip.
+    fn point(&self, record: &csv::StringRecord) -> Result<Point, String> {
+        let line = record.position().map_or(0, |p| p.line() as usize);
+        let mut v = [0.0; 5];
+        for k in 0..5 {
+            let (raw, x) = number(record, self.index[k], COLUMNS[k].0, line)?;
+            if !x.is_finite() {
+                return Err(format!(
+                    "line {line}: {} value {raw:?} is not finite",
+                    COLUMNS[k].0
+                ));
+            }
+            v[k] = x * self.factor[k];
+        }
+        let [slip, load, speed, pressure, fx] = v;
+        for (what, x) in [("load", load), ("speed", speed), ("pressure", pressure)] {
+            if x <= 0.0 {
+                return Err(format!("line {line}: the {what} must be positive, got {x}"));
+            }
+        }
+        Ok(Point {
+            line: Some(line),
+            load_n: load,
+            pressure_pa: pressure,
+            speed_m_per_s: speed,
+            kappa: kappa_of(slip, self.is_kappa, line)?,
+            fx_n: fx,
+        })
+    }
+}
+
+/// κ from the slip column: κ itself (≥ −1), or from the brake slip s, κ = −s braking
+/// (V ≥ ω·re), κ = −s/(1 + s) driving.
+fn kappa_of(slip: f64, is_kappa: bool, line: usize) -> Result<f64, String> {
+    if is_kappa {
+        if slip < -1.0 {
+            return Err(format!(
+                "line {line}: kappa {slip} < −1 would spin the wheel backwards"
+            ));
+        }
+        return Ok(slip);
+    }
+    if !(-1.0 < slip && slip <= 1.0) {
+        return Err(format!(
+            "line {line}: slip {slip} is outside (−1, 1] (1 is a locked wheel)"
+        ));
+    }
+    Ok(if slip >= 0.0 {
+        -slip
+    } else {
+        -slip / (1.0 + slip)
+    })
 }
 
 /// dFx/dκ at 0 from the points within |κ| ≤ 0.02, through the origin; None with fewer

@@ -445,34 +445,7 @@ pub fn fit(
     points: &[Point],
     anchors: &[Anchor],
 ) -> Result<FrictionFit> {
-    if points.len() < 8 {
-        return Err(format!(
-            "{} points: the friction fit needs at least 8",
-            points.len()
-        ));
-    }
-    let spins = points
-        .iter()
-        .map(|p| spin_for(base, p.load_n, p.pressure_pa, p.speed_m_per_s, p.kappa))
-        .collect::<Result<Vec<_>>>()?;
-    let mut initial = start(base, law, points)?;
-    let unknowns = unknowns(law, pressure_sensitivity);
-    if pressure_sensitivity {
-        initial.push(0.0);
-    }
-    let theta = DVector::from_iterator(
-        unknowns.len(),
-        initial.iter().zip(&unknowns).map(|(v, u)| u.theta_of(*v)),
-    );
-    let problem = Problem {
-        base: *base,
-        law,
-        unknowns: unknowns.clone(),
-        points,
-        anchors,
-        spins,
-        theta,
-    };
+    let problem = Problem::new(base, law, pressure_sensitivity, points, anchors)?;
     let (problem, report) = LevenbergMarquardt::new()
         .with_patience(200)
         .minimize(problem);
@@ -485,39 +458,87 @@ pub fn fit(
             report.termination, report.number_of_evaluations
         ));
     }
-    let theta = problem.theta.clone();
-    let settings = problem.settings_at(&theta);
-    let residuals = problem
-        .residuals_at(&theta)
-        .ok_or("the fitted parameters give no steady solution")?;
-    let jacobian = problem
-        .jacobian_at(&theta)
-        .ok_or("the fitted parameters give no steady solution")?;
-    let count = unknowns.len();
-    let dof = residuals.len().saturating_sub(count).max(1) as f64;
-    let sigma2 = residuals.norm_squared() / dof;
-    let normal = (jacobian.transpose() * &jacobian)
-        .try_inverse()
-        .ok_or("the fit is singular: the curves do not determine the parameters")?;
-    let values = values_of(&settings, law, count);
-    let estimates = (0..count)
-        .map(|k| Estimate {
-            unknown: unknowns[k],
-            value: values[k],
-            standard_error: unknowns[k].slope(values[k])
-                * (sigma2 * normal[(k, k)]).max(0.0).sqrt(),
+    problem.fitted(report.number_of_evaluations)
+}
+
+impl<'a> Problem<'a> {
+    /// The problem at its start: each point's spin, the law's start values (and no fall with
+    /// the pressure) as the unknowns' θ.
+    fn new(
+        base: &Settings,
+        law: Law,
+        pressure_sensitivity: bool,
+        points: &'a [Point],
+        anchors: &'a [Anchor],
+    ) -> Result<Problem<'a>> {
+        if points.len() < 8 {
+            return Err(format!(
+                "{} points: the friction fit needs at least 8",
+                points.len()
+            ));
+        }
+        let spins = points
+            .iter()
+            .map(|p| spin_for(base, p.load_n, p.pressure_pa, p.speed_m_per_s, p.kappa))
+            .collect::<Result<Vec<_>>>()?;
+        let mut initial = start(base, law, points)?;
+        let unknowns = unknowns(law, pressure_sensitivity);
+        if pressure_sensitivity {
+            initial.push(0.0);
+        }
+        let theta = DVector::from_iterator(
+            unknowns.len(),
+            initial.iter().zip(&unknowns).map(|(v, u)| u.theta_of(*v)),
+        );
+        Ok(Problem {
+            base: *base,
+            law,
+            unknowns,
+            points,
+            anchors,
+            spins,
+            theta,
         })
-        .collect();
-    let unit_fx_n = points
-        .iter()
-        .zip(residuals.iter())
-        .map(|(p, r)| p.fx_n + r * p.load_n)
-        .collect();
-    Ok(FrictionFit {
-        settings,
-        estimates,
-        unit_fx_n,
-        spins: problem.spins,
-        evaluations: report.number_of_evaluations,
-    })
+    }
+
+    /// The minimized problem as a fit: the settings, each estimate with its standard error
+    /// (σ²·(JᵀJ)⁻¹ through the unknown's mapping), the unit's force at each point.
+    fn fitted(self, evaluations: usize) -> Result<FrictionFit> {
+        let theta = self.theta.clone();
+        let settings = self.settings_at(&theta);
+        let residuals = self
+            .residuals_at(&theta)
+            .ok_or("the fitted parameters give no steady solution")?;
+        let jacobian = self
+            .jacobian_at(&theta)
+            .ok_or("the fitted parameters give no steady solution")?;
+        let count = self.unknowns.len();
+        let dof = residuals.len().saturating_sub(count).max(1) as f64;
+        let sigma2 = residuals.norm_squared() / dof;
+        let normal = (jacobian.transpose() * &jacobian)
+            .try_inverse()
+            .ok_or("the fit is singular: the curves do not determine the parameters")?;
+        let values = values_of(&settings, self.law, count);
+        let estimates = (0..count)
+            .map(|k| Estimate {
+                unknown: self.unknowns[k],
+                value: values[k],
+                standard_error: self.unknowns[k].slope(values[k])
+                    * (sigma2 * normal[(k, k)]).max(0.0).sqrt(),
+            })
+            .collect();
+        let unit_fx_n = self
+            .points
+            .iter()
+            .zip(residuals.iter())
+            .map(|(p, r)| p.fx_n + r * p.load_n)
+            .collect();
+        Ok(FrictionFit {
+            settings,
+            estimates,
+            unit_fx_n,
+            spins: self.spins,
+            evaluations,
+        })
+    }
 }

@@ -213,6 +213,9 @@ pub fn tir_anchors(mf: &Longitudinal, points: &[Point]) -> Vec<fitting::Anchor> 
         .collect()
 }
 
+/// Each group's residuals and peaks against the source, the overall rms and largest
+/// residual [% of each group's peak force], and a warning when the rms exceeds
+/// [`WARN_RMS_PERCENT`].
 pub fn analyse(
     source: &Source,
     fit: &FrictionFit,
@@ -222,120 +225,181 @@ pub fn analyse(
     let mut all = Vec::new();
     let mut worst_overall = (0.0f64, 0usize);
     for (g, members) in groups_of(points) {
-        let peak_force = members
+        let residuals = GroupResiduals::of(fit, points, &members);
+        all.extend_from_slice(&residuals.percent);
+        if residuals.worst.0 > worst_overall.0 {
+            worst_overall = residuals.worst;
+        }
+        reports.push(group_report(source, fit, points, g, &members, &residuals)?);
+    }
+    let rms = (all.iter().map(|r| r * r).sum::<f64>() / all.len().max(1) as f64).sqrt();
+    let max = all.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    let warnings = (rms > WARN_RMS_PERCENT)
+        .then(|| rms_warning(&points[worst_overall.1], rms, worst_overall.0))
+        .into_iter()
+        .collect();
+    Ok((reports, rms, max, warnings))
+}
+
+/// The unit's force residuals over one group's points, in % of the group's peak force.
+struct GroupResiduals {
+    peak_force_n: f64,
+    /// Per point, in the group's order.
+    percent: Vec<f64>,
+    /// Σr² over the group.
+    sum_of_squares: f64,
+    /// The largest |r| and its κ.
+    largest: (f64, f64),
+    /// The largest |r| and its point's index (the first of equals).
+    worst: (f64, usize),
+    /// Σr² and the count, braking then driving (κ = 0 in neither).
+    sides: [(f64, usize); 2],
+}
+
+impl GroupResiduals {
+    fn of(fit: &FrictionFit, points: &[Point], members: &[usize]) -> GroupResiduals {
+        let peak_force_n = members
             .iter()
             .map(|&i| points[i].fx_n.abs())
             .fold(0.0, f64::max)
             .max(1e-9);
-        let mut sum = 0.0;
-        let mut max = (0.0f64, 0.0);
-        // Σr² and the count, braking then driving.
-        let mut sides = [(0.0, 0usize); 2];
-        for &i in &members {
-            let r = 100.0 * (fit.unit_fx_n[i] - points[i].fx_n) / peak_force;
-            sum += r * r;
+        let mut r = GroupResiduals {
+            peak_force_n,
+            percent: Vec::with_capacity(members.len()),
+            sum_of_squares: 0.0,
+            largest: (0.0, 0.0),
+            worst: (0.0, 0),
+            sides: [(0.0, 0); 2],
+        };
+        for &i in members {
+            let residual = 100.0 * (fit.unit_fx_n[i] - points[i].fx_n) / peak_force_n;
+            r.sum_of_squares += residual * residual;
             if points[i].kappa != 0.0 {
-                let side = &mut sides[usize::from(points[i].kappa > 0.0)];
-                side.0 += r * r;
+                let side = &mut r.sides[usize::from(points[i].kappa > 0.0)];
+                side.0 += residual * residual;
                 side.1 += 1;
             }
-            all.push(r);
-            if r.abs() > max.0 {
-                max = (r.abs(), points[i].kappa);
+            r.percent.push(residual);
+            if residual.abs() > r.largest.0 {
+                r.largest = (residual.abs(), points[i].kappa);
             }
-            if r.abs() > worst_overall.0 {
-                worst_overall = (r.abs(), i);
+            if residual.abs() > r.worst.0 {
+                r.worst = (residual.abs(), i);
             }
         }
-        let s = &fit.settings;
-        let (unit_peak_mu, unit_peak_slip) = braking_peak(0.002, |slip| {
-            Ok(
-                -fitting::unit_force_at(s, g.load_n, g.pressure_pa, g.speed_m_per_s, -slip)?
-                    / g.load_n,
-            )
-        })?;
-        let unit_driving = |slip: f64| -> Result<f64> {
-            Ok(
-                fitting::unit_force_at(s, g.load_n, g.pressure_pa, g.speed_m_per_s, slip)?
-                    / g.load_n,
-            )
-        };
-        let source_driving = match source {
-            Source::Tir(mf) => Some(braking_peak(1e-4, |slip| {
-                Ok(mf.force(slip, g.load_n, g.pressure_pa, g.speed_m_per_s) / g.load_n)
-            })?),
-            Source::Csv => members
+        r
+    }
+}
+
+/// One group's line of the report: its residuals, the braking peak and slip stiffness of the
+/// source and of the unit, the driving peaks.
+fn group_report(
+    source: &Source,
+    fit: &FrictionFit,
+    points: &[Point],
+    g: Group,
+    members: &[usize],
+    residuals: &GroupResiduals,
+) -> Result<GroupReport> {
+    let s = &fit.settings;
+    let (unit_peak_mu, unit_peak_slip) = braking_peak(0.002, |slip| {
+        Ok(-fitting::unit_force_at(s, g.load_n, g.pressure_pa, g.speed_m_per_s, -slip)? / g.load_n)
+    })?;
+    let driving = driving_peak(source, s, points, g, members)?;
+    let (source_peak, source_stiffness) = source_braking(source, points, g, members)?;
+    let side_rms = |(sum, n): (f64, usize)| (n > 0).then(|| (sum / n as f64).sqrt());
+    Ok(GroupReport {
+        group: g,
+        points: members.len(),
+        peak_force_n: residuals.peak_force_n,
+        rms_percent: (residuals.sum_of_squares / members.len() as f64).sqrt(),
+        max_percent: residuals.largest.0,
+        worst_kappa: residuals.largest.1,
+        source_peak_mu: source_peak.0,
+        source_peak_slip: source_peak.1,
+        unit_peak_mu,
+        unit_peak_slip,
+        source_stiffness_n: source_stiffness,
+        unit_stiffness_n: fitting::unit_stiffness(s, g.load_n, g.pressure_pa, g.speed_m_per_s)?,
+        braking_rms_percent: side_rms(residuals.sides[0]),
+        driving_rms_percent: side_rms(residuals.sides[1]),
+        driving,
+    })
+}
+
+/// The driving side's peak μ and its slip, the source's (MF's curve, or the best measured
+/// driving point) against the unit's; None for measured points without driving slips.
+fn driving_peak(
+    source: &Source,
+    s: &Settings,
+    points: &[Point],
+    g: Group,
+    members: &[usize],
+) -> Result<Option<DrivingPeak>> {
+    let source_driving = match source {
+        Source::Tir(mf) => Some(braking_peak(1e-4, |slip| {
+            Ok(mf.force(slip, g.load_n, g.pressure_pa, g.speed_m_per_s) / g.load_n)
+        })?),
+        Source::Csv => members
+            .iter()
+            .map(|&i| &points[i])
+            .filter(|p| p.kappa > 0.0)
+            .max_by(|a, b| (a.fx_n / a.load_n).total_cmp(&(b.fx_n / b.load_n)))
+            .map(|best| (best.fx_n / best.load_n, best.kappa)),
+    };
+    let Some((source_mu, source_slip)) = source_driving else {
+        return Ok(None);
+    };
+    let (unit_mu, unit_slip) = braking_peak(0.002, |slip: f64| -> Result<f64> {
+        Ok(fitting::unit_force_at(s, g.load_n, g.pressure_pa, g.speed_m_per_s, slip)? / g.load_n)
+    })?;
+    Ok(Some(DrivingPeak {
+        source_mu,
+        source_slip,
+        unit_mu,
+        unit_slip,
+    }))
+}
+
+/// The source's braking peak (μ, slip) and its slip stiffness: MF's, or the best measured
+/// point and the measured slope at zero slip.
+fn source_braking(
+    source: &Source,
+    points: &[Point],
+    g: Group,
+    members: &[usize],
+) -> Result<((f64, f64), Option<f64>)> {
+    Ok(match source {
+        Source::Tir(mf) => (
+            braking_peak(1e-4, |slip| {
+                Ok(-mf.force(-slip, g.load_n, g.pressure_pa, g.speed_m_per_s) / g.load_n)
+            })?,
+            Some(mf.slip_stiffness(g.load_n, g.pressure_pa)),
+        ),
+        Source::Csv => {
+            let best = members
                 .iter()
                 .map(|&i| &points[i])
-                .filter(|p| p.kappa > 0.0)
-                .max_by(|a, b| (a.fx_n / a.load_n).total_cmp(&(b.fx_n / b.load_n)))
-                .map(|best| (best.fx_n / best.load_n, best.kappa)),
-        };
-        let driving = match source_driving {
-            Some((source_mu, source_slip)) => {
-                let (unit_mu, unit_slip) = braking_peak(0.002, unit_driving)?;
-                Some(DrivingPeak {
-                    source_mu,
-                    source_slip,
-                    unit_mu,
-                    unit_slip,
-                })
-            }
-            None => None,
-        };
-        let side_rms = |(sum, n): (f64, usize)| (n > 0).then(|| (sum / n as f64).sqrt());
-        let (source_peak, source_stiffness) = match source {
-            Source::Tir(mf) => (
-                braking_peak(1e-4, |slip| {
-                    Ok(-mf.force(-slip, g.load_n, g.pressure_pa, g.speed_m_per_s) / g.load_n)
-                })?,
-                Some(mf.slip_stiffness(g.load_n, g.pressure_pa)),
-            ),
-            Source::Csv => {
-                let best = members
-                    .iter()
-                    .map(|&i| &points[i])
-                    .max_by(|a, b| (-a.fx_n / a.load_n).total_cmp(&(-b.fx_n / b.load_n)))
-                    .expect("a group has points");
-                (
-                    (-best.fx_n / best.load_n, -best.kappa),
-                    curves::slope_at_zero(members.iter().map(|&i| &points[i])),
-                )
-            }
-        };
-        reports.push(GroupReport {
-            group: g,
-            points: members.len(),
-            peak_force_n: peak_force,
-            rms_percent: (sum / members.len() as f64).sqrt(),
-            max_percent: max.0,
-            worst_kappa: max.1,
-            source_peak_mu: source_peak.0,
-            source_peak_slip: source_peak.1,
-            unit_peak_mu,
-            unit_peak_slip,
-            source_stiffness_n: source_stiffness,
-            unit_stiffness_n: fitting::unit_stiffness(s, g.load_n, g.pressure_pa, g.speed_m_per_s)?,
-            braking_rms_percent: side_rms(sides[0]),
-            driving_rms_percent: side_rms(sides[1]),
-            driving,
-        });
-    }
-    let rms = (all.iter().map(|r| r * r).sum::<f64>() / all.len().max(1) as f64).sqrt();
-    let max = all.iter().fold(0.0f64, |m, r| m.max(r.abs()));
-    let mut warnings = Vec::new();
-    if rms > WARN_RMS_PERCENT {
-        let p = &points[worst_overall.1];
-        warnings.push(format!(
-            "warning: the brush does not follow these curves: rms residual {rms:.1} % of the peak force exceeds {WARN_RMS_PERCENT} %; the worst point is at Fz = {:.0} N, pa = {:.0} Pa, slip κ = {:+.3}{} ({:+.1} %)",
-            p.load_n,
-            p.pressure_pa,
-            p.kappa,
-            p.line.map(|l| format!(" (line {l})")).unwrap_or_default(),
-            worst_overall.0
-        ));
-    }
-    Ok((reports, rms, max, warnings))
+                .max_by(|a, b| (-a.fx_n / a.load_n).total_cmp(&(-b.fx_n / b.load_n)))
+                .expect("a group has points");
+            (
+                (-best.fx_n / best.load_n, -best.kappa),
+                curves::slope_at_zero(members.iter().map(|&i| &points[i])),
+            )
+        }
+    })
+}
+
+/// The warning for an rms residual over [`WARN_RMS_PERCENT`], naming the worst point.
+fn rms_warning(worst: &Point, rms: f64, worst_percent: f64) -> String {
+    format!(
+        "warning: the brush does not follow these curves: rms residual {rms:.1} % of the peak force exceeds {WARN_RMS_PERCENT} %; the worst point is at Fz = {:.0} N, pa = {:.0} Pa, slip κ = {:+.3}{} ({:+.1} %)",
+        worst.load_n,
+        worst.pressure_pa,
+        worst.kappa,
+        worst.line.map(|l| format!(" (line {l})")).unwrap_or_default(),
+        worst_percent
+    )
 }
 
 impl Report {
@@ -377,8 +441,36 @@ impl Report {
         }
     }
 
+    /// The report as text: the source and the fitted parameters, each group's line, the two
+    /// sides, the overall residuals, the brush's limits and the warnings.
     pub fn text(&self) -> String {
         let mut s = String::new();
+        self.write_parameters(&mut s);
+        self.write_groups(&mut s);
+        self.write_sides(&mut s);
+        let _ = writeln!(
+            s,
+            "\noverall: rms {:.2} %, max {:.2} % of the peak force (per load)",
+            self.rms_percent, self.max_percent
+        );
+        let _ = writeln!(
+            s,
+            "\nlimits: the brush's curve is set by a handful of numbers (Kx; μ against the sliding speed;\n\
+             its fall with the contact pressure), so it cannot follow every Magic Formula shape. Its slip\n\
+             stiffness goes as Kx·lc², with the contact length, so with the load as the geometry has it and\n\
+             with the pressure as the deflection has it, where MF's follows PKX1–PKX3 and PPX1–PPX2; its\n\
+             force bends over from the first slip on, where MF's is odd in κ; past the peak it is set by\n\
+             the sliding speed, not by Cx and Ex. The fit holds the slip stiffness and the peak friction\n\
+             of each row and leaves the rest to the force residuals; the rows above show where it departs."
+        );
+        for w in &self.warnings {
+            let _ = writeln!(s, "\n{w}");
+        }
+        s
+    }
+
+    /// The source, the law, the geometry and the fitted parameters.
+    fn write_parameters(&self, s: &mut String) {
         let _ = writeln!(s, "{}: {}", self.input, self.what);
         let _ = writeln!(
             s,
@@ -400,6 +492,10 @@ impl Report {
                 e.unknown.variable, e.value, e.standard_error, e.unknown.unit
             );
         }
+    }
+
+    /// Each group's residuals, braking peaks and slip stiffnesses.
+    fn write_groups(&self, s: &mut String) {
         let _ = writeln!(
             s,
             "\n    Fz [N]   pa [kPa]  rms [%]  max [%]  at κ     peak μ src/unit   its slip src/unit   Kxκ src/unit [kN]"
@@ -423,6 +519,10 @@ impl Report {
                 r.unit_stiffness_n / 1e3
             );
         }
+    }
+
+    /// Each group's rms residual on the braking and the driving side, and the driving peaks.
+    fn write_sides(&self, s: &mut String) {
         let _ = writeln!(
             s,
             "\n  braking and driving sides:\n    Fz [N]   pa [kPa]  rms brake/drive [%]   driving peak μ src/unit   its slip src/unit"
@@ -444,25 +544,6 @@ impl Report {
                 percent(r.driving_rms_percent),
             );
         }
-        let _ = writeln!(
-            s,
-            "\noverall: rms {:.2} %, max {:.2} % of the peak force (per load)",
-            self.rms_percent, self.max_percent
-        );
-        let _ = writeln!(
-            s,
-            "\nlimits: the brush's curve is set by a handful of numbers (Kx; μ against the sliding speed;\n\
-             its fall with the contact pressure), so it cannot follow every Magic Formula shape. Its slip\n\
-             stiffness goes as Kx·lc², with the contact length, so with the load as the geometry has it and\n\
-             with the pressure as the deflection has it, where MF's follows PKX1–PKX3 and PPX1–PPX2; its\n\
-             force bends over from the first slip on, where MF's is odd in κ; past the peak it is set by\n\
-             the sliding speed, not by Cx and Ex. The fit holds the slip stiffness and the peak friction\n\
-             of each row and leaves the rest to the force residuals; the rows above show where it departs."
-        );
-        for w in &self.warnings {
-            let _ = writeln!(s, "\n{w}");
-        }
-        s
     }
 
     pub fn json(&self, files: &[PathBuf]) -> serde_json::Value {
@@ -603,11 +684,7 @@ pub fn options(args: &[String]) -> Result<Options> {
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
-        let mut value = |flag: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{flag} needs a value"))
-        };
+        let mut value = |flag: &str| crate::flag_value(&mut it, flag);
         match a.as_str() {
             "--pa" => {
                 let v = value("--pa")?;
@@ -636,68 +713,24 @@ pub fn options(args: &[String]) -> Result<Options> {
 pub fn run(o: &Options) -> Result<Report> {
     let text =
         std::fs::read_to_string(&o.input).map_err(|e| format!("{}: {e}", o.input.display()))?;
-    let at = |e: String| format!("{}: {e}", o.input.display());
     let is_tir = o
         .input
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("tir"));
     let mut settings = Settings::from_start_values();
-    let (source, points, pressure_pa, what, mut geometry, rolling) = if is_tir {
-        let file = tir::parse(&text).map_err(at)?;
-        let mf = Longitudinal::from_tir(&file).map_err(at)?;
-        let pressure_pa = match o.pressure_pa {
-            Some(p) => p,
-            None => match file
-                .number_or_none("OPERATING_CONDITIONS", "INFLPRES")
-                .map_err(at)?
-            {
-                Some(p) => p,
-                None => file
-                    .number_or_none("OPERATING_CONDITIONS", "NOMPRES")
-                    .map_err(at)?
-                    .ok_or_else(|| {
-                        at("the file gives no INFLPRES or NOMPRES: --pa PA is needed".into())
-                    })?,
-            },
-        };
-        let points = tir_points(&mf, &file, pressure_pa).map_err(at)?;
-        let rolling = geometry::effective_radius(&file).map_err(at)?;
-        let mut geometry = Vec::new();
-        if o.geometry.is_none() {
-            let derived = geometry::from_tir(&file, pressure_pa).map_err(at)?;
-            settings.tire = derived.tire;
-            geometry = derived.how;
-        }
-        let what = format!(
-            "{}, FNOMIN = {} N, LONGVL = {} m/s{}",
-            mf.version.name(),
-            mf.nominal_load_n,
-            mf.reference_speed_m_per_s,
-            if mf.version.has_pressure() {
-                format!(", NOMPRES = {} Pa", mf.nominal_pressure_pa)
-            } else {
-                String::new()
-            }
-        );
-        (
-            Source::Tir(Box::new(mf)),
-            points,
-            pressure_pa,
-            what,
-            geometry,
-            rolling,
-        )
+    let Input {
+        source,
+        points,
+        pressure_pa,
+        what,
+        mut geometry,
+        rolling,
+    } = if is_tir {
+        tir_input(o, &text, &mut settings)
     } else {
-        let points = curves::parse_csv(&text).map_err(at)?;
-        if o.geometry.is_none() {
-            return Err(at(
-                "measured curves carry no tire dimensions: --geometry PRESET is needed".into(),
-            ));
-        }
-        let pressure = o.pressure_pa.unwrap_or(points[0].pressure_pa);
-        let what = format!("{} measured steady points", points.len());
-        (Source::Csv, points, pressure, what, Vec::new(), None)
-    };
+        csv_input(o, &text)
+    }
+    .map_err(|e| format!("{}: {e}", o.input.display()))?;
     if let Some(spec) = &o.geometry {
         geometry.push(geometry_preset(spec, &mut settings)?);
     }
@@ -708,23 +741,7 @@ pub fn run(o: &Options) -> Result<Report> {
     settings
         .check_all()
         .map_err(|e| format!("the geometry is not one the unit accepts: {e}"))?;
-    let anchors = match &source {
-        Source::Tir(mf) => tir_anchors(mf, &points),
-        Source::Csv => Vec::new(),
-    };
-    // Friction's fall with the contact pressure, where the curves span loads (MF's PDX2).
-    let spans_loads = {
-        let loads: Vec<f64> = groups_of(&points).iter().map(|(g, _)| g.load_n).collect();
-        let (low, high) = loads
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(l, h), x| (l.min(*x), h.max(*x)));
-        high > 1.2 * low
-    };
-    let mut fit = fitting::fit(&settings, o.law, spans_loads, &points, &anchors)?;
-    if spans_loads && fit.estimates[4].value < 0.0 {
-        // Friction that rises with the pressure is not one the unit takes: off.
-        fit = fitting::fit(&settings, o.law, false, &points, &anchors)?;
-    }
+    let fit = fit_points(&settings, o.law, &source, &points)?;
     let (groups, rms, max, warnings) = analyse(&source, &fit, &points)?;
     Ok(Report {
         input: o.input.display().to_string(),
@@ -739,6 +756,105 @@ pub fn run(o: &Options) -> Result<Report> {
         max_percent: max,
         warnings,
     })
+}
+
+/// What the input gives the fit.
+struct Input {
+    source: Source,
+    points: Vec<Point>,
+    pressure_pa: f64,
+    /// What the source is, for the report's first line.
+    what: String,
+    /// How the geometry was found, a line each.
+    geometry: Vec<String>,
+    /// MF's effective rolling radius, when the `.tir` gives one.
+    rolling: Option<EffectiveRadius>,
+}
+
+/// A `.tir`: MF's longitudinal curves at the pressure (--pa, else INFLPRES, else NOMPRES), the
+/// geometry from its dimensions unless --geometry names a preset, its rolling-radius law.
+fn tir_input(o: &Options, text: &str, settings: &mut Settings) -> Result<Input> {
+    let file = tir::parse(text)?;
+    let mf = Longitudinal::from_tir(&file)?;
+    let pressure_pa = match o.pressure_pa {
+        Some(p) => p,
+        None => match file.number_or_none("OPERATING_CONDITIONS", "INFLPRES")? {
+            Some(p) => p,
+            None => file
+                .number_or_none("OPERATING_CONDITIONS", "NOMPRES")?
+                .ok_or("the file gives no INFLPRES or NOMPRES: --pa PA is needed")?,
+        },
+    };
+    let points = tir_points(&mf, &file, pressure_pa)?;
+    let rolling = geometry::effective_radius(&file)?;
+    let mut geometry = Vec::new();
+    if o.geometry.is_none() {
+        let derived = geometry::from_tir(&file, pressure_pa)?;
+        settings.tire = derived.tire;
+        geometry = derived.how;
+    }
+    let what = format!(
+        "{}, FNOMIN = {} N, LONGVL = {} m/s{}",
+        mf.version.name(),
+        mf.nominal_load_n,
+        mf.reference_speed_m_per_s,
+        if mf.version.has_pressure() {
+            format!(", NOMPRES = {} Pa", mf.nominal_pressure_pa)
+        } else {
+            String::new()
+        }
+    );
+    Ok(Input {
+        source: Source::Tir(Box::new(mf)),
+        points,
+        pressure_pa,
+        what,
+        geometry,
+        rolling,
+    })
+}
+
+/// Measured steady points (CSV), which need --geometry; the pressure is --pa, else the first
+/// point's.
+fn csv_input(o: &Options, text: &str) -> Result<Input> {
+    let points = curves::parse_csv(text)?;
+    if o.geometry.is_none() {
+        return Err("measured curves carry no tire dimensions: --geometry PRESET is needed".into());
+    }
+    Ok(Input {
+        source: Source::Csv,
+        pressure_pa: o.pressure_pa.unwrap_or(points[0].pressure_pa),
+        what: format!("{} measured steady points", points.len()),
+        points,
+        geometry: Vec::new(),
+        rolling: None,
+    })
+}
+
+/// The fit, with friction's fall with the contact pressure (MF's PDX2) where the curves span
+/// loads, unless it comes out rising with the pressure, which the unit does not take.
+fn fit_points(
+    settings: &Settings,
+    law: Law,
+    source: &Source,
+    points: &[Point],
+) -> Result<FrictionFit> {
+    let anchors = match source {
+        Source::Tir(mf) => tir_anchors(mf, points),
+        Source::Csv => Vec::new(),
+    };
+    let spans_loads = {
+        let loads: Vec<f64> = groups_of(points).iter().map(|(g, _)| g.load_n).collect();
+        let (low, high) = loads
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(l, h), x| (l.min(*x), h.max(*x)));
+        high > 1.2 * low
+    };
+    let fit = fitting::fit(settings, law, spans_loads, points, &anchors)?;
+    if spans_loads && fit.estimates[4].value < 0.0 {
+        return fitting::fit(settings, law, false, points, &anchors);
+    }
+    Ok(fit)
 }
 
 /// Writes the preset and the plot; returns the files written.

@@ -96,6 +96,8 @@ fn parse_value(raw: &str) -> Option<Value> {
         .then(|| Value::Text(raw.to_string()))
 }
 
+/// A `.tir` file's sections and their `KEY = value` entries; comments, table headers and the
+/// rows of numbers ([SHAPE]) are skipped. Every refusal names its line.
 pub fn parse(text: &str) -> Result<TirFile, String> {
     let mut file = TirFile::default();
     let mut current: Option<String> = None;
@@ -110,28 +112,7 @@ pub fn parse(text: &str) -> Result<TirFile, String> {
             continue;
         }
         if let Some(rest) = content.strip_prefix('[') {
-            let name = rest
-                .strip_suffix(']')
-                .map(str::trim)
-                .filter(|s| !s.is_empty() && !s.contains(['[', ']']))
-                .ok_or_else(|| {
-                    format!("line {line}: malformed section header {content:?}; expected [NAME]")
-                })?
-                .to_uppercase();
-            if let Some(previous) = file.sections.get(&name) {
-                return Err(format!(
-                    "line {line}: section [{name}] again (first at line {})",
-                    previous.line
-                ));
-            }
-            file.sections.insert(
-                name.clone(),
-                Section {
-                    line,
-                    entries: BTreeMap::new(),
-                },
-            );
-            current = Some(name);
+            current = Some(file.open_section(rest, content, line)?);
             continue;
         }
         // Table headers {…} and rows of numbers (the [SHAPE] table).
@@ -149,6 +130,45 @@ pub fn parse(text: &str) -> Result<TirFile, String> {
             }
             continue;
         }
+        file.add_entry(current.as_deref(), content, line)?;
+    }
+    Ok(file)
+}
+
+impl TirFile {
+    /// A section header `[NAME]` (`rest` follows its `[`): a new section, named in upper case.
+    fn open_section(&mut self, rest: &str, content: &str, line: usize) -> Result<String, String> {
+        let name = rest
+            .strip_suffix(']')
+            .map(str::trim)
+            .filter(|s| !s.is_empty() && !s.contains(['[', ']']))
+            .ok_or_else(|| {
+                format!("line {line}: malformed section header {content:?}; expected [NAME]")
+            })?
+            .to_uppercase();
+        if let Some(previous) = self.sections.get(&name) {
+            return Err(format!(
+                "line {line}: section [{name}] again (first at line {})",
+                previous.line
+            ));
+        }
+        self.sections.insert(
+            name.clone(),
+            Section {
+                line,
+                entries: BTreeMap::new(),
+            },
+        );
+        Ok(name)
+    }
+
+    /// A `KEY = value` line into the current section, the key in upper case, once per section.
+    fn add_entry(
+        &mut self,
+        current: Option<&str>,
+        content: &str,
+        line: usize,
+    ) -> Result<(), String> {
         let Some((key, value)) = content.split_once('=') else {
             return Err(format!(
                 "line {line}: malformed line {content:?}; expected KEY = value"
@@ -164,23 +184,21 @@ pub fn parse(text: &str) -> Result<TirFile, String> {
                 value.trim()
             )
         })?;
-        let Some(section) = current.as_ref().and_then(|s| file.sections.get_mut(s)) else {
+        let Some(section) = current.and_then(|s| self.sections.get_mut(s)) else {
             return Err(format!("line {line}: {key} before any [SECTION]"));
         };
         let key = key.to_uppercase();
         if let Some(first) = section.entries.get(&key) {
             return Err(format!(
                 "line {line}: {key} again in [{}] (first at line {})",
-                current.as_deref().unwrap_or_default(),
+                current.unwrap_or_default(),
                 first.line
             ));
         }
         section.entries.insert(key, Entry { line, value });
+        Ok(())
     }
-    Ok(file)
-}
 
-impl TirFile {
     fn entry(&self, section: &str, key: &str) -> Option<&Entry> {
         self.sections.get(section)?.entries.get(key)
     }
