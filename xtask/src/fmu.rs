@@ -309,8 +309,11 @@ pub const WINDOWS_TRIPLE: &str = "x86_64-pc-windows-gnu";
 
 /// Adds a rustup target or component (`kind` "target" or "component") when the toolchain does
 /// not have it yet: `rustup <kind> list --installed` names a target by its triple, a component
-/// by its name and the host's triple.
+/// by its name and the host's triple. One at a time: the builds beside each other would
+/// otherwise let two rustups change the toolchain at once.
 pub fn ensure_rustup(kind: &str, name: &str) -> Result {
+    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let installed = std::process::Command::new("rustup")
         .args([kind, "list", "--installed"])
         .output()
