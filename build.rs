@@ -6,7 +6,7 @@
 //! `tests/description_checks.rs` includes this file to unit-test the checks.
 
 use serde::Deserialize;
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 
 const SOURCE: &str = "modelDescription/modelDescription.xml";
@@ -436,6 +436,18 @@ pub fn check_description(xml: &str) -> Result<ModelDescription, Vec<String>> {
     check_element_order(xml, &mut errors);
     let md: ModelDescription = quick_xml::de::from_str(xml)
         .map_err(|e| vec![format!("cannot read the description: {e}")])?;
+    check_root(&md, &mut errors);
+    check_variables(&md, &mut errors);
+    check_structure(&md, &mut errors);
+    if errors.is_empty() {
+        Ok(md)
+    } else {
+        Err(errors)
+    }
+}
+
+/// The root's attributes and the CoSimulation element.
+fn check_root(md: &ModelDescription, errors: &mut Vec<String>) {
     if md.fmi_version != "2.0" {
         errors.push(format!(
             "fmiVersion is {:?}, expected \"2.0\"",
@@ -454,18 +466,29 @@ pub fn check_description(xml: &str) -> Result<ModelDescription, Vec<String>> {
         ),
         _ => {}
     }
-    let units: HashMap<&str, &Unit> = md
-        .unit_definitions
-        .units
-        .iter()
-        .map(|u| (u.name.as_str(), u))
-        .collect();
-    let types: HashMap<&str, &SimpleType> = md
-        .type_definitions
-        .simple_types
-        .iter()
-        .map(|t| (t.name.as_str(), t))
-        .collect();
+}
+
+/// What the checks of one variable look up: the declared units and types.
+struct Declared<'a> {
+    units: HashMap<&'a str, &'a Unit>,
+    types: HashMap<&'a str, &'a SimpleType>,
+}
+
+fn check_variables(md: &ModelDescription, errors: &mut Vec<String>) {
+    let declared = Declared {
+        units: md
+            .unit_definitions
+            .units
+            .iter()
+            .map(|u| (u.name.as_str(), u))
+            .collect(),
+        types: md
+            .type_definitions
+            .simple_types
+            .iter()
+            .map(|t| (t.name.as_str(), t))
+            .collect(),
+    };
     let mut names = HashSet::new();
     let mut references = HashSet::new();
     for v in &md.model_variables.variables {
@@ -493,106 +516,145 @@ pub fn check_description(xml: &str) -> Result<ModelDescription, Vec<String>> {
                 v.value_reference, v.name
             ));
         }
-        let needs_start =
-            v.causality == "input" || matches!(v.effective_initial(), Some("exact" | "approx"));
-        let forbids_start =
-            v.effective_initial() == Some("calculated") || v.causality == "independent";
-        if needs_start && attrs.start.is_none() {
-            errors.push(format!("variable {:?} needs a start value", v.name));
+        check_start_presence(v, attrs, errors);
+        check_unit(v, attrs, &declared, errors);
+        if base == BaseType::Enumeration {
+            check_enumeration(v, attrs, &declared, errors);
         }
-        if forbids_start && attrs.start.is_some() {
-            errors.push(format!(
-                "variable {:?} must not have a start value (initial calculated)",
-                v.name
-            ));
+        if matches!(base, BaseType::Real | BaseType::Integer) {
+            check_numbers(v, attrs, errors);
         }
-        if let Some(unit) = &attrs.unit {
-            match units.get(unit.as_str()) {
-                None => errors.push(format!(
-                    "variable {:?} uses undefined unit {unit:?}",
-                    v.name
-                )),
-                Some(u) => {
-                    if let Some(d) = &attrs.display_unit {
-                        if !u.display_units.iter().any(|x| &x.name == d) {
-                            errors.push(format!("variable {:?}: display unit {d:?} is not defined for unit {unit:?}", v.name));
-                        }
-                    }
-                }
-            }
-        } else if attrs.display_unit.is_some() {
+        check_importer_rules(v, base, errors);
+    }
+}
+
+/// A start value where the standard requires one, none where it forbids one.
+fn check_start_presence(v: &ScalarVariable, attrs: &TypeAttributes, errors: &mut Vec<String>) {
+    let needs_start =
+        v.causality == "input" || matches!(v.effective_initial(), Some("exact" | "approx"));
+    let forbids_start = v.effective_initial() == Some("calculated") || v.causality == "independent";
+    if needs_start && attrs.start.is_none() {
+        errors.push(format!("variable {:?} needs a start value", v.name));
+    }
+    if forbids_start && attrs.start.is_some() {
+        errors.push(format!(
+            "variable {:?} must not have a start value (initial calculated)",
+            v.name
+        ));
+    }
+}
+
+/// The unit and display unit, each defined in UnitDefinitions.
+fn check_unit(
+    v: &ScalarVariable,
+    attrs: &TypeAttributes,
+    declared: &Declared,
+    errors: &mut Vec<String>,
+) {
+    let Some(unit) = &attrs.unit else {
+        if attrs.display_unit.is_some() {
             errors.push(format!(
                 "variable {:?} has a displayUnit but no unit",
                 v.name
             ));
         }
-        if base == BaseType::Enumeration {
-            let declared = attrs.declared_type.as_deref().and_then(|t| types.get(t));
-            match declared.and_then(|t| t.enumeration.as_ref()) {
-                None => errors.push(format!(
-                    "enumeration {:?} needs a declaredType defined in TypeDefinitions",
-                    v.name
-                )),
-                Some(e) => {
-                    let start = attrs.start.as_deref().and_then(|s| s.parse::<i32>().ok());
-                    if let Some(s) = start {
-                        if !e.items.iter().any(|i| i.value == s) {
-                            errors.push(format!(
-                                "enumeration {:?}: start {s} is not an item value",
-                                v.name
-                            ));
-                        }
-                    }
-                }
-            }
-        }
-        if matches!(base, BaseType::Real | BaseType::Integer) {
-            let num = |s: &Option<String>, what: &str, errors: &mut Vec<String>| {
-                s.as_deref().and_then(|s| match s.parse::<f64>() {
-                    Ok(x) => Some(x),
-                    Err(_) => {
-                        errors.push(format!(
-                            "variable {:?}: {what} {s:?} is not a number",
-                            v.name
-                        ));
-                        None
-                    }
-                })
-            };
-            let (min, max, start) = (
-                num(&attrs.min, "min", &mut errors),
-                num(&attrs.max, "max", &mut errors),
-                num(&attrs.start, "start", &mut errors),
-            );
-            if let (Some(lo), Some(hi)) = (min, max) {
-                if lo > hi {
-                    errors.push(format!("variable {:?}: min {lo} > max {hi}", v.name));
-                }
-            }
-            if let Some(s) = start {
-                if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
+        return;
+    };
+    match declared.units.get(unit.as_str()) {
+        None => errors.push(format!(
+            "variable {:?} uses undefined unit {unit:?}",
+            v.name
+        )),
+        Some(u) => {
+            if let Some(d) = &attrs.display_unit {
+                if !u.display_units.iter().any(|x| &x.name == d) {
                     errors.push(format!(
-                        "variable {:?}: start {s} is outside [min, max]",
+                        "variable {:?}: display unit {d:?} is not defined for unit {unit:?}",
                         v.name
                     ));
                 }
             }
         }
-        if v.causality == "independent" {
-            errors.push(format!("variable {:?}: do not declare an independent time variable (libcosim logs an error)", v.name));
-        }
-        if base == BaseType::Enumeration {
-            errors.push(format!("variable {:?}: use an Integer selector (`; values: 1 = name (…); …` in its description): libcosim and ecos ignore FMI 2.0 Enumerations", v.name));
-        }
-        if let Err(e) = selector_items(v) {
-            errors.push(e);
+    }
+}
+
+/// An enumeration's declared type exists and lists its start value.
+fn check_enumeration(
+    v: &ScalarVariable,
+    attrs: &TypeAttributes,
+    declared: &Declared,
+    errors: &mut Vec<String>,
+) {
+    let declared_type = attrs
+        .declared_type
+        .as_deref()
+        .and_then(|t| declared.types.get(t));
+    match declared_type.and_then(|t| t.enumeration.as_ref()) {
+        None => errors.push(format!(
+            "enumeration {:?} needs a declaredType defined in TypeDefinitions",
+            v.name
+        )),
+        Some(e) => {
+            let start = attrs.start.as_deref().and_then(|s| s.parse::<i32>().ok());
+            if let Some(s) = start {
+                if !e.items.iter().any(|i| i.value == s) {
+                    errors.push(format!(
+                        "enumeration {:?}: start {s} is not an item value",
+                        v.name
+                    ));
+                }
+            }
         }
     }
-    check_structure(&md, &mut errors);
-    if errors.is_empty() {
-        Ok(md)
-    } else {
-        Err(errors)
+}
+
+/// min, max and start are numbers, min ≤ max, and the start lies between them.
+fn check_numbers(v: &ScalarVariable, attrs: &TypeAttributes, errors: &mut Vec<String>) {
+    let num = |s: &Option<String>, what: &str, errors: &mut Vec<String>| {
+        s.as_deref().and_then(|s| match s.parse::<f64>() {
+            Ok(x) => Some(x),
+            Err(_) => {
+                errors.push(format!(
+                    "variable {:?}: {what} {s:?} is not a number",
+                    v.name
+                ));
+                None
+            }
+        })
+    };
+    let (min, max, start) = (
+        num(&attrs.min, "min", errors),
+        num(&attrs.max, "max", errors),
+        num(&attrs.start, "start", errors),
+    );
+    if let (Some(lo), Some(hi)) = (min, max) {
+        if lo > hi {
+            errors.push(format!("variable {:?}: min {lo} > max {hi}", v.name));
+        }
+    }
+    if let Some(s) = start {
+        if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
+            errors.push(format!(
+                "variable {:?}: start {s} is outside [min, max]",
+                v.name
+            ));
+        }
+    }
+}
+
+/// What the importers the unit is tested with need beyond the standard.
+fn check_importer_rules(v: &ScalarVariable, base: BaseType, errors: &mut Vec<String>) {
+    if v.causality == "independent" {
+        errors.push(format!(
+            "variable {:?}: do not declare an independent time variable (libcosim logs an error)",
+            v.name
+        ));
+    }
+    if base == BaseType::Enumeration {
+        errors.push(format!("variable {:?}: use an Integer selector (`; values: 1 = name (…); …` in its description): libcosim and ecos ignore FMI 2.0 Enumerations", v.name));
+    }
+    if let Err(e) = selector_items(v) {
+        errors.push(e);
     }
 }
 
@@ -682,9 +744,42 @@ pub fn rust_name(fmi_name: &str) -> (String, Option<usize>) {
     (out, index)
 }
 
+/// The variable groups of the generated code, by base type; Integer holds the enumerations.
+const GROUPS: [&str; 3] = ["Real", "Integer", "Boolean"];
+
+/// The groups whose enum is split by causality (`RealVariable::Input(RealInput::Fz)`), so
+/// that code handling only the inputs matches on the inputs alone.
+const BY_CAUSALITY: [&str; 1] = ["Real"];
+
 /// Rust source with the GUID, the variable enums and the per-variable metadata.
 pub fn generate(md: &ModelDescription, guid: &str) -> String {
     let mut s = String::new();
+    write_constants(&mut s, md, guid);
+    write_selectors(&mut s, md);
+    for group in GROUPS {
+        let vars: Vec<&ScalarVariable> = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| group_of(v) == Some(group))
+            .collect();
+        write_variable_enums(&mut s, group, &vars);
+        write_variable_table(&mut s, md, group, &vars);
+        write_lookup(&mut s, group, &vars);
+    }
+    s
+}
+
+fn group_of(v: &ScalarVariable) -> Option<&'static str> {
+    match v.base_type().expect("checked").0 {
+        BaseType::Real => Some("Real"),
+        BaseType::Integer | BaseType::Enumeration => Some("Integer"),
+        BaseType::Boolean => Some("Boolean"),
+        BaseType::String => None,
+    }
+}
+
+fn write_constants(s: &mut String, md: &ModelDescription, guid: &str) {
     let cs = md.co_simulation.as_ref().expect("checked");
     let _ = writeln!(s, "// Generated by build.rs from {SOURCE}. Do not edit.");
     let _ = writeln!(s, "pub const GUID: &str = {guid:?};");
@@ -704,153 +799,207 @@ pub fn generate(md: &ModelDescription, guid: &str) -> String {
         "pub const LOG_CATEGORIES: &[&str] = &[{}];",
         categories.join(", ")
     );
-    // Selectors: a Rust enum per Integer selector, named after the variable, with the values
-    // its description lists and a TryFrom<i32> that refuses every other value.
+}
+
+/// A Rust enum per Integer selector, named after the variable, with the values its
+/// description lists and a TryFrom<i32> that refuses every other value.
+fn write_selectors(s: &mut String, md: &ModelDescription) {
     let _ = writeln!(
         s,
         "\n/// The Integer selectors of the description, as enums.\npub mod selectors {{"
     );
     for v in &md.model_variables.variables {
-        let Some(items) = selector_items(v).expect("checked") else {
-            continue;
-        };
-        let (enum_name, _) = rust_name(&v.name);
-        let listed: Vec<String> = items
-            .iter()
-            .map(|i| format!("{} = {}", i.value, i.name))
-            .collect();
-        let _ = writeln!(
-            s,
-            "    /// `{}`: {}.\n    #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]\n    pub enum {enum_name} {{",
-            v.name,
-            listed.join(", ")
-        );
-        for i in &items {
-            let _ = writeln!(s, "        {} = {},", capitalise(&i.name), i.value);
+        if let Some(items) = selector_items(v).expect("checked") {
+            write_selector(s, v, &items);
         }
-        let _ = writeln!(s, "    }}\n\n    impl {enum_name} {{");
-        let _ = writeln!(
-            s,
-            "        pub const VARIABLE: &'static str = {:?};",
-            v.name
-        );
-        let _ = writeln!(
-            s,
-            "        pub const VALUES: &'static str = {:?};",
-            listed.join(", ")
-        );
-        let _ = writeln!(
-            s,
-            "        pub fn name(self) -> &'static str {{\n            match self {{"
-        );
-        for i in &items {
-            let _ = writeln!(
-                s,
-                "                Self::{} => {:?},",
-                capitalise(&i.name),
-                i.name
-            );
-        }
-        let _ = writeln!(s, "            }}\n        }}\n    }}\n");
-        let _ = writeln!(s, "    impl TryFrom<i32> for {enum_name} {{\n        type Error = super::UnknownSelectorValue;\n        fn try_from(value: i32) -> Result<Self, Self::Error> {{\n            match value {{");
-        for i in &items {
-            let _ = writeln!(
-                s,
-                "                {} => Ok(Self::{}),",
-                i.value,
-                capitalise(&i.name)
-            );
-        }
-        let _ = writeln!(s, "                _ => Err(super::UnknownSelectorValue {{ variable: Self::VARIABLE, value, valid: Self::VALUES }}),\n            }}\n        }}\n    }}\n");
-        let _ = writeln!(s, "    impl From<{enum_name}> for i32 {{\n        fn from(v: {enum_name}) -> i32 {{\n            v as i32\n        }}\n    }}\n");
     }
     let _ = writeln!(s, "}}");
-    let mut by_type: BTreeMap<&str, Vec<&ScalarVariable>> = BTreeMap::new();
-    for v in &md.model_variables.variables {
-        let (base, _) = v.base_type().expect("checked");
-        let group = match base {
-            BaseType::Real => "Real",
-            BaseType::Integer | BaseType::Enumeration => "Integer",
-            BaseType::Boolean => "Boolean",
-            BaseType::String => "String",
-        };
-        by_type.entry(group).or_default().push(v);
+}
+
+fn write_selector(s: &mut String, v: &ScalarVariable, items: &[SelectorItem]) {
+    let (enum_name, _) = rust_name(&v.name);
+    let listed: Vec<String> = items
+        .iter()
+        .map(|i| format!("{} = {}", i.value, i.name))
+        .collect();
+    let _ = writeln!(
+        s,
+        "    /// `{}`: {}.\n    #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]\n    pub enum {enum_name} {{",
+        v.name,
+        listed.join(", ")
+    );
+    for i in items {
+        let _ = writeln!(s, "        {} = {},", capitalise(&i.name), i.value);
     }
-    for group in ["Real", "Integer", "Boolean"] {
-        let vars = by_type.get(group).cloned().unwrap_or_default();
-        // Variants: scalars plain, arrays with a 0-based index.
-        let mut variants: Vec<(String, bool)> = Vec::new();
-        for v in &vars {
-            let (name, index) = rust_name(&v.name);
-            if !variants.iter().any(|(n, _)| *n == name) {
-                variants.push((name, index.is_some()));
-            }
-        }
+    let _ = writeln!(s, "    }}\n\n    impl {enum_name} {{");
+    let _ = writeln!(
+        s,
+        "        pub const VARIABLE: &'static str = {:?};",
+        v.name
+    );
+    let _ = writeln!(
+        s,
+        "        pub const VALUES: &'static str = {:?};",
+        listed.join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "        pub fn name(self) -> &'static str {{\n            match self {{"
+    );
+    for i in items {
         let _ = writeln!(
             s,
-            "\n#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum {group}Variable {{"
+            "                Self::{} => {:?},",
+            capitalise(&i.name),
+            i.name
         );
-        for (name, array) in &variants {
+    }
+    let _ = writeln!(s, "            }}\n        }}\n    }}\n");
+    let _ = writeln!(s, "    impl TryFrom<i32> for {enum_name} {{\n        type Error = super::UnknownSelectorValue;\n        fn try_from(value: i32) -> Result<Self, Self::Error> {{\n            match value {{");
+    for i in items {
+        let _ = writeln!(
+            s,
+            "                {} => Ok(Self::{}),",
+            i.value,
+            capitalise(&i.name)
+        );
+    }
+    let _ = writeln!(s, "                _ => Err(super::UnknownSelectorValue {{ variable: Self::VARIABLE, value, valid: Self::VALUES }}),\n            }}\n        }}\n    }}\n");
+    let _ = writeln!(s, "    impl From<{enum_name}> for i32 {{\n        fn from(v: {enum_name}) -> i32 {{\n            v as i32\n        }}\n    }}\n");
+}
+
+/// The enum that names one variable of a group: `RealInput` for a Real input when the group
+/// is split by causality, else `IntegerVariable`.
+fn enum_of(group: &str, v: &ScalarVariable) -> String {
+    if BY_CAUSALITY.contains(&group) {
+        format!("{group}{}", capitalise(&v.causality))
+    } else {
+        format!("{group}Variable")
+    }
+}
+
+/// `RealVariable::Input(RealInput::Fz)`, `RealVariable::Output(RealOutput::ContactX(0))`.
+fn variant_of(group: &str, v: &ScalarVariable) -> String {
+    let (name, index) = rust_name(&v.name);
+    let inner = match index {
+        Some(i) => format!("{}::{name}({})", enum_of(group, v), i - 1),
+        None => format!("{}::{name}", enum_of(group, v)),
+    };
+    if BY_CAUSALITY.contains(&group) {
+        format!("{group}Variable::{}({inner})", capitalise(&v.causality))
+    } else {
+        inner
+    }
+}
+
+/// The group's enums: scalars plain, arrays with a 0-based index; for a group split by
+/// causality, one enum per causality and `{group}Variable` over them.
+fn write_variable_enums(s: &mut String, group: &str, vars: &[&ScalarVariable]) {
+    let mut enums: Vec<(String, Vec<(String, bool)>)> = Vec::new();
+    for v in vars {
+        let enum_name = enum_of(group, v);
+        let position = match enums.iter().position(|(e, _)| *e == enum_name) {
+            Some(p) => p,
+            None => {
+                enums.push((enum_name, Vec::new()));
+                enums.len() - 1
+            }
+        };
+        let variants = &mut enums[position].1;
+        let (name, index) = rust_name(&v.name);
+        if !variants.iter().any(|(n, _)| *n == name) {
+            variants.push((name, index.is_some()));
+        }
+    }
+    for (enum_name, variants) in &enums {
+        let _ = writeln!(
+            s,
+            "\n#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum {enum_name} {{"
+        );
+        for (name, array) in variants {
             let _ = writeln!(s, "    {name}{},", if *array { "(usize)" } else { "" });
         }
         let _ = writeln!(s, "}}");
-        let _ = writeln!(s, "\n/// Every {group} variable, in description order.\npub static {}_VARIABLES: &[VariableInfo<{group}Variable>] = &[", group.to_uppercase());
-        for v in &vars {
-            let (base, attrs) = v.base_type().expect("checked");
-            let (name, index) = rust_name(&v.name);
-            let variant = match index {
-                Some(i) => format!("{group}Variable::{name}({})", i - 1),
-                None => format!("{group}Variable::{name}"),
-            };
-            let number = |x: &Option<String>| -> String {
-                match x.as_deref() {
-                    Some("true") => "Some(1.0)".into(),
-                    Some("false") => "Some(0.0)".into(),
-                    Some(t) => format!("Some({:?})", t.parse::<f64>().expect("checked")),
-                    None => "None".into(),
-                }
-            };
-            let (min, max) = if base == BaseType::Enumeration {
-                let t = md
-                    .type_definitions
-                    .simple_types
-                    .iter()
-                    .find(|t| Some(&t.name) == attrs.declared_type.as_ref())
-                    .and_then(|t| t.enumeration.as_ref())
-                    .expect("checked");
-                let lo = t.items.iter().map(|i| i.value).min().unwrap_or(0);
-                let hi = t.items.iter().map(|i| i.value).max().unwrap_or(0);
-                (
-                    format!("Some({:?})", lo as f64),
-                    format!("Some({:?})", hi as f64),
-                )
-            } else {
-                (number(&attrs.min), number(&attrs.max))
-            };
-            let _ = writeln!(
-                s,
-                "    VariableInfo {{ name: {:?}, value_reference: {}, variable: {variant}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {min}, max: {max}, unit: {:?} }},",
-                v.name,
-                v.value_reference,
-                capitalise(&v.causality),
-                capitalise(&v.variability),
-                number(&attrs.start),
-                attrs.unit.clone().unwrap_or_default(),
-            );
-        }
-        let _ = writeln!(s, "];");
-        let _ = writeln!(s, "\npub fn {}_variable(vr: u32) -> Option<&'static VariableInfo<{group}Variable>> {{\n    match vr {{", group.to_lowercase());
-        for (i, v) in vars.iter().enumerate() {
-            let _ = writeln!(
-                s,
-                "        {} => Some(&{}_VARIABLES[{i}]),",
-                v.value_reference,
-                group.to_uppercase()
-            );
-        }
-        let _ = writeln!(s, "        _ => None,\n    }}\n}}");
     }
-    s
+    if BY_CAUSALITY.contains(&group) {
+        let _ = writeln!(
+            s,
+            "\n/// A {group} variable, by causality.\n#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum {group}Variable {{"
+        );
+        for (enum_name, _) in &enums {
+            let _ = writeln!(s, "    {}({enum_name}),", &enum_name[group.len()..]);
+        }
+        let _ = writeln!(s, "}}");
+    }
+}
+
+/// A number attribute as generated Rust: `Some(1.0)`, Booleans as 0/1, or `None`.
+fn number_literal(x: &Option<String>) -> String {
+    match x.as_deref() {
+        Some("true") => "Some(1.0)".into(),
+        Some("false") => "Some(0.0)".into(),
+        Some(t) => format!("Some({:?})", t.parse::<f64>().expect("checked")),
+        None => "None".into(),
+    }
+}
+
+/// The declared range as generated Rust; an enumeration's from its items.
+fn range_literals(md: &ModelDescription, v: &ScalarVariable) -> (String, String) {
+    let (base, attrs) = v.base_type().expect("checked");
+    if base != BaseType::Enumeration {
+        return (number_literal(&attrs.min), number_literal(&attrs.max));
+    }
+    let t = md
+        .type_definitions
+        .simple_types
+        .iter()
+        .find(|t| Some(&t.name) == attrs.declared_type.as_ref())
+        .and_then(|t| t.enumeration.as_ref())
+        .expect("checked");
+    let lo = t.items.iter().map(|i| i.value).min().unwrap_or(0);
+    let hi = t.items.iter().map(|i| i.value).max().unwrap_or(0);
+    (
+        format!("Some({:?})", lo as f64),
+        format!("Some({:?})", hi as f64),
+    )
+}
+
+fn write_variable_table(
+    s: &mut String,
+    md: &ModelDescription,
+    group: &str,
+    vars: &[&ScalarVariable],
+) {
+    let _ = writeln!(s, "\n/// Every {group} variable, in description order.\npub static {}_VARIABLES: &[VariableInfo<{group}Variable>] = &[", group.to_uppercase());
+    for v in vars {
+        let (_, attrs) = v.base_type().expect("checked");
+        let (min, max) = range_literals(md, v);
+        let _ = writeln!(
+            s,
+            "    VariableInfo {{ name: {:?}, value_reference: {}, variable: {}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {min}, max: {max}, unit: {:?} }},",
+            v.name,
+            v.value_reference,
+            variant_of(group, v),
+            capitalise(&v.causality),
+            capitalise(&v.variability),
+            number_literal(&attrs.start),
+            attrs.unit.clone().unwrap_or_default(),
+        );
+    }
+    let _ = writeln!(s, "];");
+}
+
+fn write_lookup(s: &mut String, group: &str, vars: &[&ScalarVariable]) {
+    let _ = writeln!(s, "\npub fn {}_variable(vr: u32) -> Option<&'static VariableInfo<{group}Variable>> {{\n    match vr {{", group.to_lowercase());
+    for (i, v) in vars.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "        {} => Some(&{}_VARIABLES[{i}]),",
+            v.value_reference,
+            group.to_uppercase()
+        );
+    }
+    let _ = writeln!(s, "        _ => None,\n    }}\n}}");
 }
 
 fn capitalise(s: &str) -> String {

@@ -1,8 +1,8 @@
 //! The values of parameters and inputs, mapped onto the physics types.
 
 use super::description::{
-    selectors, BooleanVariable, IntegerVariable, RealVariable, BOOLEAN_VARIABLES,
-    INTEGER_VARIABLES, REAL_VARIABLES,
+    selectors, BooleanVariable, IntegerVariable, RealInput, RealParameter, RealVariable,
+    BOOLEAN_VARIABLES, INTEGER_VARIABLES, REAL_VARIABLES,
 };
 use crate::physics::{
     FrictionLaw, FrictionParams, Inputs, Kinematics, LowSpeedDamping, ModelParams, PressureShape,
@@ -32,63 +32,72 @@ pub struct Settings {
     pub inputs: Inputs,
 }
 
-/// The slot of an input variable in [`Inputs`] (values, or their time derivatives); None for
-/// parameters and outputs.
-pub fn input_mut(inputs: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
-    use RealVariable::*;
-    Some(match v {
-        FrictionScale => &mut inputs.road_scale,
-        Fz => &mut inputs.load_n,
-        Pa => &mut inputs.inflation_pa,
-        V => &mut inputs.speed_m_per_s,
-        Omega => &mut inputs.wheel_speed_rad_per_s,
-        Tb => &mut inputs.brake_torque_nm,
-        Td => &mut inputs.drive_torque_nm,
-        TireR0
-        | TireWc
-        | TireC1
-        | TireC2
-        | TirePo
-        | TireA
-        | TireB
-        | TireBREFF
-        | TireDREFF
-        | TireFREFF
-        | TireFNOMIN
-        | TireCz
-        | TreadKx
-        | PressurePLim
-        | FrictionMu0
-        | FrictionMuMin
-        | FrictionMuK
-        | FrictionBeta
-        | FrictionVS
-        | FrictionPressureSensitivity
-        | WheelJ
-        | TreadLowSpeedDamping
-        | TreadDampingFadeSpeed
-        | Fx
-        | Mu
-        | Slip
-        | Lambda0
-        | OmegaWheel
-        | OmegaDot
-        | DR
-        | Lc
-        | H
-        | Re
-        | PMax
-        | XC
-        | AdhesionFraction
-        | VSlideMax
-        | FrictionPower
-        | ContactX(_)
-        | ContactP(_)
-        | ContactVSlip(_)
-        | ContactVSlide(_)
-        | ContactMu(_)
-        | ContactTau(_) => return None,
-    })
+/// The field of each Real input in [`Inputs`] (values, or their time derivatives), borrowed
+/// as `&` or `&mut`: one list for [`input`] and [`input_mut`].
+macro_rules! input_field {
+    ($inputs:expr, $v:expr, $($borrow:tt)+) => {
+        match $v {
+            RealInput::FrictionScale => $($borrow)+ $inputs.road_scale,
+            RealInput::Fz => $($borrow)+ $inputs.load_n,
+            RealInput::Pa => $($borrow)+ $inputs.inflation_pa,
+            RealInput::V => $($borrow)+ $inputs.speed_m_per_s,
+            RealInput::Omega => $($borrow)+ $inputs.wheel_speed_rad_per_s,
+            RealInput::Tb => $($borrow)+ $inputs.brake_torque_nm,
+            RealInput::Td => $($borrow)+ $inputs.drive_torque_nm,
+        }
+    };
+}
+
+/// The value of an input in [`Inputs`].
+pub fn input(inputs: &Inputs, v: RealInput) -> f64 {
+    *input_field!(inputs, v, &)
+}
+
+/// The slot of an input in [`Inputs`] (values, or their time derivatives).
+pub fn input_mut(inputs: &mut Inputs, v: RealInput) -> &mut f64 {
+    input_field!(inputs, v, &mut)
+}
+
+/// The field of each Real parameter in [`Settings`], borrowed as `&` or `&mut`: one list
+/// for [`Settings::parameter`] and [`Settings::parameter_mut`].
+macro_rules! parameter_field {
+    ($settings:expr, $v:expr, $($borrow:tt)+) => {{
+        use RealParameter::*;
+        match $v {
+            TireR0 => $($borrow)+ $settings.tire.free_radius_m,
+            TireWc => $($borrow)+ $settings.tire.contact_width_m,
+            TireC1 => $($borrow)+ $settings.tire.deflection_c1_m2_per_n,
+            TireC2 => $($borrow)+ $settings.tire.deflection_c2_per_m,
+            TirePo => $($borrow)+ $settings.tire.carcass_rigidity_pa,
+            TireA => $($borrow)+ $settings.tire.length_coeff_a,
+            TireB => $($borrow)+ $settings.tire.length_coeff_b_per_m,
+            TireBREFF => $($borrow)+ $settings.tire.effective_radius.breff,
+            TireDREFF => $($borrow)+ $settings.tire.effective_radius.dreff,
+            TireFREFF => $($borrow)+ $settings.tire.effective_radius.freff,
+            TireFNOMIN => $($borrow)+ $settings.tire.effective_radius.nominal_load_n,
+            TireCz => $($borrow)+ $settings.tire.effective_radius.vertical_stiffness_n_per_m,
+            TreadKx => $($borrow)+ $settings.tread_stiffness_n_per_m3,
+            PressurePLim => $($borrow)+ $settings.pressure_limit_pa,
+            FrictionMu0 => $($borrow)+ $settings.friction.static_coefficient,
+            FrictionMuMin => $($borrow)+ $settings.friction.minimum_coefficient,
+            FrictionMuK => $($borrow)+ $settings.friction.kinetic_coefficient,
+            FrictionBeta => $($borrow)+ $settings.friction.speed_decay_s_per_m,
+            FrictionVS => $($borrow)+ $settings.friction.stribeck_speed_m_per_s,
+            FrictionPressureSensitivity => $($borrow)+ $settings.friction.pressure_sensitivity_per_pa,
+            WheelJ => $($borrow)+ $settings.wheel_inertia_kg_m2,
+            TreadLowSpeedDamping => $($borrow)+ $settings.damping.time_s,
+            TreadDampingFadeSpeed => $($borrow)+ $settings.damping.fade_speed_m_per_s,
+        }
+    }};
+}
+
+/// The field of each Boolean parameter in [`Settings`], borrowed as `&` or `&mut`.
+macro_rules! boolean_field {
+    ($settings:expr, $v:expr, $($borrow:tt)+) => {
+        match $v {
+            BooleanVariable::InitSteady => $($borrow)+ $settings.steady_start,
+        }
+    };
 }
 
 impl Settings {
@@ -130,38 +139,30 @@ impl Settings {
         s
     }
 
+    pub fn parameter(&self, v: RealParameter) -> f64 {
+        *parameter_field!(self, v, &)
+    }
+
+    pub fn parameter_mut(&mut self, v: RealParameter) -> &mut f64 {
+        parameter_field!(self, v, &mut)
+    }
+
+    /// The value of a Real parameter or input; None for outputs.
+    pub fn real(&self, v: RealVariable) -> Option<f64> {
+        match v {
+            RealVariable::Parameter(p) => Some(self.parameter(p)),
+            RealVariable::Input(i) => Some(input(&self.inputs, i)),
+            RealVariable::Output(_) => None,
+        }
+    }
+
     /// Where a Real parameter or input lives; None for outputs.
     pub fn real_mut(&mut self, v: RealVariable) -> Option<&mut f64> {
-        use RealVariable::*;
-        Some(match v {
-            TireR0 => &mut self.tire.free_radius_m,
-            TireWc => &mut self.tire.contact_width_m,
-            TireC1 => &mut self.tire.deflection_c1_m2_per_n,
-            TireC2 => &mut self.tire.deflection_c2_per_m,
-            TirePo => &mut self.tire.carcass_rigidity_pa,
-            TireA => &mut self.tire.length_coeff_a,
-            TireB => &mut self.tire.length_coeff_b_per_m,
-            TireBREFF => &mut self.tire.effective_radius.breff,
-            TireDREFF => &mut self.tire.effective_radius.dreff,
-            TireFREFF => &mut self.tire.effective_radius.freff,
-            TireFNOMIN => &mut self.tire.effective_radius.nominal_load_n,
-            TireCz => &mut self.tire.effective_radius.vertical_stiffness_n_per_m,
-            TreadKx => &mut self.tread_stiffness_n_per_m3,
-            PressurePLim => &mut self.pressure_limit_pa,
-            FrictionMu0 => &mut self.friction.static_coefficient,
-            FrictionMuMin => &mut self.friction.minimum_coefficient,
-            FrictionMuK => &mut self.friction.kinetic_coefficient,
-            FrictionBeta => &mut self.friction.speed_decay_s_per_m,
-            FrictionVS => &mut self.friction.stribeck_speed_m_per_s,
-            FrictionPressureSensitivity => &mut self.friction.pressure_sensitivity_per_pa,
-            WheelJ => &mut self.wheel_inertia_kg_m2,
-            TreadLowSpeedDamping => &mut self.damping.time_s,
-            TreadDampingFadeSpeed => &mut self.damping.fade_speed_m_per_s,
-            FrictionScale | Fz | Pa | V | Omega | Tb | Td => return input_mut(&mut self.inputs, v),
-            Fx | Mu | Slip | Lambda0 | OmegaWheel | OmegaDot | DR | Lc | H | Re | PMax | XC
-            | AdhesionFraction | VSlideMax | FrictionPower | ContactX(_) | ContactP(_)
-            | ContactVSlip(_) | ContactVSlide(_) | ContactMu(_) | ContactTau(_) => return None,
-        })
+        match v {
+            RealVariable::Parameter(p) => Some(self.parameter_mut(p)),
+            RealVariable::Input(i) => Some(input_mut(&mut self.inputs, i)),
+            RealVariable::Output(_) => None,
+        }
     }
 
     pub fn integer(&self, v: IntegerVariable) -> i32 {
@@ -204,19 +205,20 @@ impl Settings {
         Ok(())
     }
 
+    pub fn boolean(&self, v: BooleanVariable) -> bool {
+        *boolean_field!(self, v, &)
+    }
+
     pub fn boolean_mut(&mut self, v: BooleanVariable) -> &mut bool {
-        match v {
-            BooleanVariable::InitSteady => &mut self.steady_start,
-        }
+        boolean_field!(self, v, &mut)
     }
 
     /// Every parameter and input within its declared range and finite, every selector one of
     /// its values, and the cross-variable rules: what a setter would have accepted. Settings
     /// that arrive another way (a deserialized FMU state) pass this before they are used.
     pub fn check_all(&self) -> Result<(), String> {
-        let mut copy = *self;
         for info in REAL_VARIABLES {
-            if let Some(value) = copy.real_mut(info.variable).map(|v| *v) {
+            if let Some(value) = self.real(info.variable) {
                 if !value.is_finite() || !info.in_range(value) {
                     return Err(format!(
                         "{} = {value} is outside {} {}",

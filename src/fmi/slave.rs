@@ -1,11 +1,11 @@
 //! One FMU instance in safe Rust: the state machine, the variables and the stepping.
-//! The FFI layer checks the call against [`super::state::allowed`] before it gets here.
+//! The FFI layer checks the call against its [`super::state::Rule`] before it gets here.
 
 use super::description::{
-    boolean_variable, integer_variable, real_variable, selectors, Causality, RealVariable,
-    Variability, VariableInfo, LOG_CATEGORIES, REAL_VARIABLES,
+    boolean_variable, integer_variable, real_variable, selectors, Causality, RealInput, RealOutput,
+    RealVariable, Variability, VariableInfo, LOG_CATEGORIES, REAL_VARIABLES,
 };
-use super::settings::{input_mut, Settings};
+use super::settings::{self, Settings};
 use super::snapshot::Snapshot;
 use super::state::MachineState;
 use super::status::{Category, Failure, FmiResult, Status};
@@ -78,11 +78,11 @@ struct Outputs {
 }
 
 impl Outputs {
-    fn real(&mut self, model: &ContactModel, v: RealVariable) -> Option<f64> {
-        use RealVariable::*;
+    fn real(&mut self, model: &ContactModel, v: RealOutput) -> f64 {
+        use RealOutput::*;
         let profile = |o: &mut Outputs| *o.profile.get_or_insert_with(|| Profile::of(model));
         let report = |o: &mut Outputs| *o.report.get_or_insert_with(|| model.report());
-        Some(match v {
+        match v {
             ContactX(i) => profile(self).x_m[i],
             ContactP(i) => profile(self).points[i].pressure_pa,
             ContactVSlip(i) => profile(self).points[i].slip_speed_m_per_s,
@@ -104,37 +104,7 @@ impl Outputs {
             AdhesionFraction => report(self).adhesion_fraction,
             VSlideMax => report(self).max_sliding_speed_m_per_s,
             FrictionPower => report(self).friction_power_w,
-            TireR0
-            | TireWc
-            | TireC1
-            | TireC2
-            | TirePo
-            | TireA
-            | TireB
-            | TireBREFF
-            | TireDREFF
-            | TireFREFF
-            | TireFNOMIN
-            | TireCz
-            | TreadKx
-            | PressurePLim
-            | FrictionMu0
-            | FrictionMuMin
-            | FrictionMuK
-            | FrictionScale
-            | FrictionBeta
-            | FrictionVS
-            | FrictionPressureSensitivity
-            | WheelJ
-            | TreadLowSpeedDamping
-            | TreadDampingFadeSpeed
-            | Fz
-            | Pa
-            | V
-            | Omega
-            | Tb
-            | Td => return None,
-        })
+        }
     }
 }
 
@@ -156,10 +126,10 @@ pub struct Slave {
 #[cfg(feature = "panic-probe")]
 pub const PANIC_PROBE_VALUE_REFERENCE: u32 = 0xDEAD;
 
-/// The communication steps the unit is tested for [s]; others are stepped with a warning.
+/// The communication steps the unit is tested for (s); others are stepped with a warning.
 pub const MIN_TESTED_STEP_S: f64 = 1e-6;
 pub const MAX_TESTED_STEP_S: f64 = 1.0;
-/// The longest step taken at all [s]: the unit steps its tread through the whole interval (at
+/// The longest step taken at all (s): the unit steps its tread through the whole interval (at
 /// 300 m/s, the declared top speed, 10 s are over a million substeps), and a step of 1e300 s
 /// would never end.
 pub const MAX_STEP_S: f64 = 10.0;
@@ -281,7 +251,7 @@ impl Slave {
     /// fmi2Warning. The spin is not limited.
     fn warn_spin_excursion(&self, spin_rad_per_s: f64, what: &str) -> Status {
         let i = self.core.settings.inputs;
-        let omega = real_variable_named(RealVariable::Omega);
+        let omega = real_variable_named(OMEGA);
         self.log(
             Status::Warning,
             Category::StatusWarning,
@@ -349,7 +319,7 @@ impl Slave {
     }
 
     /// An output now; during initialization it comes from a model of the current values.
-    fn output(&mut self, v: RealVariable) -> FmiResult<Option<f64>> {
+    fn output(&mut self, v: RealOutput) -> FmiResult<f64> {
         if self.core.model.is_none() {
             self.core.model = Some(self.build_model()?);
         }
@@ -363,12 +333,13 @@ impl Slave {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
-            let mut settings = self.core.settings;
-            *value = match settings.real_mut(info.variable) {
-                Some(slot) => *slot,
-                None => self
-                    .output(info.variable)?
-                    .ok_or_else(|| unknown("Real", *vr))?,
+            *value = match info.variable {
+                RealVariable::Output(output) => self.output(output)?,
+                _ => self
+                    .core
+                    .settings
+                    .real(info.variable)
+                    .expect("parameters and inputs have a value"),
             };
         }
         Ok(Status::Ok)
@@ -386,8 +357,7 @@ impl Slave {
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let info = boolean_variable(*vr).ok_or_else(|| unknown("Boolean", *vr))?;
-            let mut settings = self.core.settings;
-            *value = *settings.boolean_mut(info.variable);
+            *value = self.core.settings.boolean(info.variable);
         }
         Ok(Status::Ok)
     }
@@ -472,14 +442,13 @@ impl Slave {
             *candidate
                 .real_mut(info.variable)
                 .expect("settable variables have a slot") = *value;
-            if info.variable == RealVariable::Omega && self.core.state != MachineState::StepComplete
-            {
+            if info.variable == OMEGA && self.core.state != MachineState::StepComplete {
                 candidate.omega_set_at_start = true;
             }
         }
         self.commit(candidate)?;
         let integrated = self.core.settings.wheel_mode == selectors::WheelMode::Integrated;
-        let omega = real_variable_named(RealVariable::Omega);
+        let omega = real_variable_named(OMEGA);
         let ignored_omega = integrated
             && self.core.state == MachineState::StepComplete
             && vrs.contains(&omega.value_reference);
@@ -558,7 +527,8 @@ impl Slave {
         self.commit(candidate)
     }
 
-    pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> FmiResult {
+    /// The step's size and communication point, and the time it ends at.
+    fn check_step(&self, communication_point_s: f64, step_s: f64) -> FmiResult<f64> {
         let positive = step_s > 0.0 && step_s.is_finite();
         if !positive || step_s > MAX_STEP_S {
             return Err(Failure::error(format!(
@@ -574,7 +544,6 @@ impl Slave {
             )));
         }
         let end_time = communication_point_s + step_s;
-        let untested_step = !(MIN_TESTED_STEP_S..=MAX_TESTED_STEP_S).contains(&step_s);
         if let Some(stop) = self.core.stop_time_s {
             if end_time > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
@@ -582,27 +551,36 @@ impl Slave {
                 )));
             }
         }
+        Ok(end_time)
+    }
+
+    /// Inputs keep their declared ranges through a ramp too (held ones were checked when set).
+    fn check_ramp_end(end: &Inputs) -> FmiResult<()> {
+        for info in REAL_VARIABLES {
+            let RealVariable::Input(input) = info.variable else {
+                continue;
+            };
+            let value = settings::input(end, input);
+            if !value.is_finite() || !info.in_range(value) {
+                return Err(Failure::discard(format!(
+                    "with its derivative, {} would reach {value} {} by the step's end, outside {}; nothing was changed",
+                    info.name,
+                    info.unit,
+                    info.range_text()
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, communication_point_s: f64, step_s: f64) -> FmiResult {
+        let end_time = self.check_step(communication_point_s, step_s)?;
+        let untested_step = !(MIN_TESTED_STEP_S..=MAX_TESTED_STEP_S).contains(&step_s);
         let start = self.core.settings.inputs;
         let end = start.after(&self.core.input_rates, step_s);
         let ramped = end != start;
-        // Inputs keep their declared ranges through a ramp too (held ones were checked when set).
         if ramped {
-            let mut at_end = self.core.settings;
-            at_end.inputs = end;
-            for info in REAL_VARIABLES
-                .iter()
-                .filter(|i| i.causality == Causality::Input)
-            {
-                let value = *at_end.real_mut(info.variable).expect("inputs have a slot");
-                if !value.is_finite() || !info.in_range(value) {
-                    return Err(Failure::discard(format!(
-                        "with its derivative, {} would reach {value} {} by the step's end, outside {}; nothing was changed",
-                        info.name,
-                        info.unit,
-                        info.range_text()
-                    )));
-                }
-            }
+            Self::check_ramp_end(&end)?;
         }
         let model = self
             .core
@@ -692,18 +670,24 @@ fn culprits(e: &ContactError) -> String {
 /// Where the time derivative of a continuous input is kept: the input's own slot in a second
 /// [`Inputs`]; None for parameters and outputs.
 fn rate_slot(rates: &mut Inputs, v: RealVariable) -> Option<&mut f64> {
-    input_mut(rates, v)
+    match v {
+        RealVariable::Input(input) => Some(settings::input_mut(rates, input)),
+        RealVariable::Parameter(_) | RealVariable::Output(_) => None,
+    }
 }
 
 /// The wheel spins the description declares for `omega`: an integrated wheel spinning beyond
 /// them is warned about (once per excursion), not limited.
 fn declared_spins() -> SpinRange {
-    let omega = real_variable_named(RealVariable::Omega);
+    let omega = real_variable_named(OMEGA);
     SpinRange {
         min_rad_per_s: omega.min.unwrap_or(f64::NEG_INFINITY),
         max_rad_per_s: omega.max.unwrap_or(f64::INFINITY),
     }
 }
+
+/// The input `omega`: the prescribed spin, or the integrated wheel's initial spin.
+const OMEGA: RealVariable = RealVariable::Input(RealInput::Omega);
 
 /// The description's entry of a Real variable.
 fn real_variable_named(v: RealVariable) -> &'static VariableInfo<RealVariable> {

@@ -1,5 +1,7 @@
 //! The FMI 2.0 co-simulation state machine: one bit per state, one mask per function.
 
+use super::status::{Failure, Status};
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MachineState {
     Instantiated = 1 << 0,
@@ -37,6 +39,13 @@ impl MachineState {
     pub fn allows(self, mask: u32) -> bool {
         self.bit() & mask != 0
     }
+
+    /// The refusal of a call this state does not allow.
+    pub fn illegal_call(self) -> Failure {
+        Failure::error(format!(
+            "illegal call sequence (not allowed in state {self:?})"
+        ))
+    }
 }
 
 /// What a call does to the state machine (FMI 2.0, section 4.2.4, and the policy below).
@@ -59,8 +68,7 @@ pub struct Rule {
 /// - fmi2Error: the error state; the data are as before the call, so fmi2SetFMUstate or
 ///   fmi2Reset continue from there;
 /// - fmi2Fatal (a caught panic): the fatal state, which only fmi2FreeInstance leaves.
-pub fn after(rule: &Rule, now: MachineState, status: super::status::Status) -> MachineState {
-    use super::status::Status;
+pub fn after(rule: &Rule, now: MachineState, status: Status) -> MachineState {
     match status {
         Status::Ok | Status::Warning => rule.after_success.unwrap_or(now),
         Status::Discard => rule.after_discard.unwrap_or(now),

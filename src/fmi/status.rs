@@ -1,7 +1,5 @@
 //! Status codes, log categories and the error value the safe layer returns.
 
-use super::state::MachineState;
-
 /// fmi2Status, as this FMU produces it (never received from C).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
@@ -70,19 +68,13 @@ impl Failure {
         }
     }
 
-    /// fmi2Discard: a value refused by a setter or a step not completed (see
-    /// [`super::state::after`] for what each means to the state).
+    /// Discard: a value refused by a setter or a step not completed (the state policy says
+    /// what each means to the state).
     pub fn discard(message: impl Into<String>) -> Failure {
         Failure {
             status: Status::Discard,
             message: message.into(),
         }
-    }
-
-    pub fn illegal_call(state: MachineState) -> Failure {
-        Failure::error(format!(
-            "illegal call sequence (not allowed in state {state:?})"
-        ))
     }
 
     pub fn unsupported(why: &str) -> Failure {

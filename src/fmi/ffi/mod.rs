@@ -1,0 +1,325 @@
+//! The C ABI ([`fmi2`]): the only unsafe code of the crate.
+//!
+//! Each instance export is a few lines made by `fmi_export!`, which turns the instance
+//! pointer into a `&mut Slave` (NULL → error) and runs the body under `guarded`: the
+//! state-machine check of the export's [`Rule`], `catch_unwind` (a panic becomes the fatal
+//! status and a log line), the log line of a failure with the export's name in front, and the
+//! state the outcome leads to ([`state::after`], the one status-to-state policy). C arrays
+//! become slices through `c_array!` alone.
+
+// Every unsafe block says why it is sound.
+#![deny(clippy::undocumented_unsafe_blocks)]
+
+use std::ffi::{c_char, c_int, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::slave::Slave;
+use super::snapshot::{self, Snapshot};
+use super::state::{self, MachineState, Rule};
+use super::status::{Category, Failure, FmiResult, Status};
+
+/// A status as both C APIs return it: fmi2Status and fmi3Status have the same values.
+pub type StatusRaw = c_int;
+
+/// A Rust object the importer holds behind an opaque pointer (in the manner of rustls-ffi's
+/// `Castable`): the only conversions between such a pointer and the object.
+trait Handle: Sized {
+    /// What the pointer is, for the log.
+    const NAME: &'static str;
+
+    fn into_raw(self) -> *mut c_void {
+        Box::into_raw(Box::new(self)).cast()
+    }
+
+    /// # Safety
+    /// `ptr` is NULL or came from [`Handle::into_raw`] of this type and is not freed, and
+    /// nothing else uses the object while the reference lives.
+    unsafe fn from_raw_mut<'a>(ptr: *mut c_void) -> Option<&'a mut Self> {
+        // SAFETY: by the caller's contract, a non-NULL pointer is a live Box<Self>.
+        unsafe { ptr.cast::<Self>().as_mut() }
+    }
+
+    /// # Safety
+    /// As [`Handle::from_raw_mut`], with no writer while the reference lives.
+    unsafe fn from_raw<'a>(ptr: *const c_void) -> Option<&'a Self> {
+        // SAFETY: by the caller's contract, a non-NULL pointer is a live Box<Self>.
+        unsafe { ptr.cast::<Self>().as_ref() }
+    }
+
+    /// # Safety
+    /// As [`Handle::from_raw_mut`], and the pointer is not used again.
+    unsafe fn free(ptr: *mut c_void) {
+        if !ptr.is_null() {
+            // SAFETY: a live Box<Self>, given up by the caller.
+            drop(unsafe { Box::from_raw(ptr.cast::<Self>()) })
+        }
+    }
+}
+
+impl Handle for Slave {
+    const NAME: &'static str = "the instance";
+}
+
+impl Handle for Snapshot {
+    const NAME: &'static str = "the FMU state";
+}
+
+/// `try_handle!(ptr => Type)`: the object behind an FMU state handle, or an error that names
+/// the NULL (rustls-ffi's `try_ref_from_ptr!`).
+macro_rules! try_handle {
+    ($ptr:expr => $ty:ty) => {
+        // SAFETY: the importer passes NULL or a handle this FMU made and has not freed (FMI
+        // API contract), and uses it for nothing else during the call.
+        unsafe { <$ty as $crate::fmi::ffi::Handle>::from_raw($ptr) }.ok_or_else(|| {
+            $crate::fmi::status::Failure::error(format!(
+                "{} is NULL",
+                <$ty as $crate::fmi::ffi::Handle>::NAME
+            ))
+        })?
+    };
+}
+
+/// `c_array!(ptr, n)`: the importer's C array as `&[T]`; `c_array!(mut ptr, n)` as
+/// `&mut [T]`. (NULL, 0) is the empty slice; NULL with n > 0 fails the call with an error that
+/// names the argument.
+macro_rules! c_array {
+    ($ptr:ident, $n:expr) => {
+        // SAFETY: the contract of every export is the FMI C API's: an array argument is NULL
+        // or points to as many valid elements as its length argument says, for the whole
+        // call, and no other argument aliases a writable one; `input` refuses NULL with n > 0.
+        unsafe { $crate::fmi::ffi::input($ptr, $n, stringify!($ptr)) }?
+    };
+    (mut $ptr:ident, $n:expr) => {
+        // SAFETY: as above; `output` refuses NULL with n > 0.
+        unsafe { $crate::fmi::ffi::output($ptr, $n, stringify!($ptr)) }?
+    };
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// The body of every instance export: see the module documentation. A NULL instance has no
+/// logger to tell, so it only returns the error status.
+///
+/// # Safety
+/// `instance` is NULL or a pointer returned by an Instantiate export and not yet freed.
+unsafe fn guarded(
+    instance: *mut c_void,
+    function: &'static str,
+    rule: &Rule,
+    body: impl FnOnce(&mut Slave) -> FmiResult,
+) -> StatusRaw {
+    // SAFETY: by the contract above; the importer makes no other call on it meanwhile.
+    let Some(slave) = (unsafe { Slave::from_raw_mut(instance) }) else {
+        return Status::Error as StatusRaw;
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        slave.begin_call(function);
+        let before = slave.state();
+        if !before.allows(rule.allowed) {
+            // Refused before the function runs: nothing changes, the state included.
+            let failure = before.illegal_call();
+            slave.report_failure(&failure);
+            return failure.status;
+        }
+        let status = match body(slave) {
+            Ok(status) => status,
+            Err(failure) => {
+                slave.report_failure(&failure);
+                failure.status
+            }
+        };
+        slave.set_state(state::after(rule, slave.state(), status));
+        status
+    }));
+    let status = match outcome {
+        Ok(status) => status,
+        Err(payload) => {
+            slave.set_state(MachineState::Fatal);
+            let message = format!(
+                "internal error ({}); the instance can only be freed",
+                panic_text(&*payload)
+            );
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                slave.log(Status::Fatal, Category::StatusFatal, &message)
+            }));
+            Status::Fatal
+        }
+    };
+    status as StatusRaw
+}
+
+/// A slice from a C array; (NULL, 0) is the empty slice and NULL with n > 0 an error.
+///
+/// # Safety
+/// A non-NULL `ptr` points to `n` valid elements for the duration of the call.
+unsafe fn input<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
+    match (ptr.is_null(), n) {
+        (_, 0) => Ok(&[]),
+        (true, _) => Err(null_array(what, n)),
+        // SAFETY: non-NULL with n elements, by the caller's contract.
+        (false, _) => Ok(unsafe { std::slice::from_raw_parts(ptr, n) }),
+    }
+}
+
+/// # Safety
+/// As [`input`], and the elements are writable and not aliased during the call.
+unsafe fn output<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
+    match (ptr.is_null(), n) {
+        (_, 0) => Ok(&mut []),
+        (true, _) => Err(null_array(what, n)),
+        // SAFETY: non-NULL with n writable elements, by the caller's contract.
+        (false, _) => Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) }),
+    }
+}
+
+fn null_array(what: &str, n: usize) -> Failure {
+    Failure::error(format!("{what} is NULL but {n} elements were announced"))
+}
+
+/// # Safety
+/// A non-NULL `ptr` is a NUL-terminated string valid during the call.
+unsafe fn text(ptr: *const c_char) -> Option<String> {
+    (!ptr.is_null()).then(|| {
+        // SAFETY: non-NULL here, and NUL-terminated by the caller's contract.
+        unsafe { CStr::from_ptr(ptr) }
+            .to_string_lossy()
+            .into_owned()
+    })
+}
+
+/// Every string of a C array of strings, each copied; a NULL string is an error.
+///
+/// # Safety
+/// Each string is NULL or NUL-terminated and valid during the call.
+unsafe fn texts(strings: &[*const c_char]) -> FmiResult<Vec<String>> {
+    strings
+        .iter()
+        // SAFETY: by the caller's contract.
+        .map(|&p| unsafe { text(p) }.ok_or_else(|| Failure::error("a category is NULL")))
+        .collect()
+}
+
+/// Defines `#[no_mangle] extern "C" fn $name(instance, args…) -> status` whose body runs
+/// with `$slave: &mut Slave` under `guarded` and `rules::$name`.
+macro_rules! fmi_export {
+    ($name:ident($($arg:ident: $ty:ty),* $(,)?) |$slave:ident| $body:block) => {
+        /// FMI export; see the standard for the contract on its arguments.
+        ///
+        /// # Safety
+        /// The arguments obey the FMI C API of the function's version.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: *mut std::ffi::c_void,
+            $($arg: $ty),*
+        ) -> $crate::fmi::ffi::StatusRaw {
+            let body = |$slave: &mut $crate::fmi::slave::Slave| -> $crate::fmi::status::FmiResult { $body };
+            // SAFETY: `instance` is what the Instantiate export returned, by the API contract.
+            unsafe {
+                $crate::fmi::ffi::guarded(instance, stringify!($name), &$crate::fmi::state::rules::$name, body)
+            }
+        }
+    };
+}
+
+/// The importer's FMU-state variable, for the functions that fill or free it.
+///
+/// # Safety
+/// NULL or a pointer to the importer's variable, writable during the call.
+unsafe fn state_slot<'a>(slot: *mut *mut c_void) -> FmiResult<&'a mut *mut c_void> {
+    // SAFETY: by the caller's contract; a one-element array.
+    Ok(&mut unsafe { output(slot, 1, "the FMU-state pointer")? }[0])
+}
+
+/// Puts a state into the importer's variable: into the state it holds, if any (the standard
+/// lets the importer pass a previous state to be reused), or as a new one.
+///
+/// # Safety
+/// `*slot` is NULL or a state this FMU made and has not freed.
+unsafe fn store_state(
+    slot: &mut *mut c_void,
+    fill: impl FnOnce(Option<&mut Snapshot>) -> Option<Snapshot>,
+) {
+    // SAFETY: by the caller's contract; the importer uses the state for nothing else meanwhile.
+    if let Some(new) = fill(unsafe { Snapshot::from_raw_mut(*slot) }) {
+        *slot = new.into_raw();
+    }
+}
+
+// The FMU-state functions, the same in both versions but for their names.
+
+fn get_state(slave: &mut Slave, state: *mut *mut c_void) -> FmiResult {
+    // SAFETY: the importer's FMU-state variable, holding NULL or a state of ours (FMI API).
+    let slot = unsafe { state_slot(state)? };
+    // SAFETY: the importer's variable holds NULL or one of our states (API contract).
+    unsafe {
+        store_state(slot, |existing| match existing {
+            Some(existing) => {
+                slave.snapshot_into(existing);
+                None
+            }
+            None => Some(slave.snapshot()),
+        })
+    };
+    Ok(Status::Ok)
+}
+
+fn set_state(slave: &mut Slave, state: *mut c_void) -> FmiResult {
+    slave.restore(try_handle!(state => Snapshot))
+}
+
+fn free_state(state: *mut *mut c_void) -> FmiResult {
+    // A NULL pointer, or one to NULL, frees nothing.
+    if !state.is_null() {
+        // SAFETY: the importer's FMU-state variable, holding NULL or a state of ours (FMI API).
+        let slot = unsafe { state_slot(state)? };
+        // SAFETY: NULL or a state this FMU made and has not freed; the variable is cleared.
+        unsafe { Snapshot::free(std::mem::replace(slot, std::ptr::null_mut())) };
+    }
+    Ok(Status::Ok)
+}
+
+fn serialized_state_size(state: *mut c_void, size: *mut usize) -> FmiResult {
+    let bytes = snapshot::serialize(try_handle!(state => Snapshot));
+    c_array!(mut size, 1)[0] = bytes.len();
+    Ok(Status::Ok)
+}
+
+fn serialize_state(state: *mut c_void, bytes: *mut u8, size: usize) -> FmiResult {
+    let serialized = snapshot::serialize(try_handle!(state => Snapshot));
+    if size < serialized.len() {
+        return Err(Failure::error(format!(
+            "buffer of {size} bytes, the state needs {}",
+            serialized.len()
+        )));
+    }
+    c_array!(mut bytes, serialized.len()).copy_from_slice(&serialized);
+    Ok(Status::Ok)
+}
+
+fn deserialize_state(bytes: *const u8, size: usize, state: *mut *mut c_void) -> FmiResult {
+    // SAFETY: the importer's FMU-state variable, holding NULL or a state of ours (FMI API).
+    let slot = unsafe { state_slot(state)? };
+    let snapshot = snapshot::deserialize(c_array!(bytes, size))
+        .map_err(|why| Failure::error(format!("rejected: {why}")))?;
+    // SAFETY: the importer's variable holds NULL or one of our states (API contract).
+    unsafe {
+        store_state(slot, |existing| match existing {
+            Some(existing) => {
+                *existing = snapshot;
+                None
+            }
+            None => Some(snapshot),
+        })
+    };
+    Ok(Status::Ok)
+}
+
+pub mod fmi2;
+
+pub use fmi2::*;
