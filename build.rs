@@ -3,11 +3,18 @@
 //! references and variable tables (`$OUT_DIR/model_description.rs`) plus the packaged
 //! description with its content-derived GUID (`$OUT_DIR/modelDescription.xml`).
 //!
+//! From the same source it generates the FMI 3.0 description (`$OUT_DIR/fmi3/`, see
+//! `build/fmi3.rs`), checks it against the source, and generates what the FMI 3.0 exports look
+//! value references up in (`$OUT_DIR/fmi3_description.rs`).
+//!
 //! `tests/description_checks.rs` includes this file to unit-test the checks.
 
 use serde::Deserialize;
 use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
+
+#[path = "build/fmi3.rs"]
+pub mod fmi3;
 
 const SOURCE: &str = "modelDescription/modelDescription.xml";
 const GUID_PLACEHOLDER: &str = "@GUID@";
@@ -16,6 +23,7 @@ const GUID_PLACEHOLDER: &str = "@GUID@";
 fn main() {
     println!("cargo:rerun-if-changed={SOURCE}");
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=build");
     let xml = std::fs::read_to_string(SOURCE).unwrap_or_else(|e| fail(&[format!("{SOURCE}: {e}")]));
     let description = match check_description(&xml) {
         Ok(d) => d,
@@ -23,20 +31,26 @@ fn main() {
     };
     let guid = guid_of(&xml);
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    std::fs::write(
-        out.join("model_description.rs"),
-        generate(&description, &guid),
-    )
-    .expect("write generated code");
-    std::fs::write(
-        out.join("modelDescription.xml"),
-        xml.replace(GUID_PLACEHOLDER, &guid),
-    )
-    .expect("write packaged description");
+    let write = |name: &str, text: String| {
+        let path = out.join(name);
+        std::fs::create_dir_all(path.parent().expect("a file in OUT_DIR")).expect("OUT_DIR");
+        std::fs::write(&path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    };
+    write("model_description.rs", generate(&description, &guid));
+    write("modelDescription.xml", xml.replace(GUID_PLACEHOLDER, &guid));
+    if let Err(errors) = fmi3::fmi3_variables(&description) {
+        fail(&errors);
+    }
+    let fmi3_xml = fmi3::fmi3_description(&xml, &description, &guid);
+    if let Err(errors) = fmi3::check_fmi3(&fmi3_xml, &description, &guid) {
+        fail(&errors);
+    }
+    write("fmi3/modelDescription.xml", fmi3_xml);
+    write("fmi3_description.rs", fmi3::fmi3_rust(&description));
 }
 
 fn fail(errors: &[String]) -> ! {
-    eprintln!("\n{SOURCE} is not a valid FMI 2.0 co-simulation description:");
+    eprintln!("\n{SOURCE} is not a valid FMI 2.0 co-simulation description, or makes no valid FMI 3.0 one:");
     for e in errors {
         eprintln!("  - {e}");
     }

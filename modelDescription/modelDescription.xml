@@ -82,9 +82,9 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, termination, resets"/>
-    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
-    <Category name="logStatusError" description="Calls that return fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logStatusWarning" description="Calls that return the status Warning"/>
+    <Category name="logStatusError" description="Calls that return the status Error"/>
+    <Category name="logStatusFatal" description="Calls that return the status Fatal"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>

@@ -6,8 +6,88 @@ use common::*;
 use std::ffi::{c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 
+/// The 75 functions of the FMI 3.0 header (fmi-standard v3.0.2, headers/fmi3Functions.h),
+/// every one of which an FMI 3.0 unit exports.
+const FMI3_FUNCTIONS: [&str; 75] = [
+    "fmi3ActivateModelPartition",
+    "fmi3CompletedIntegratorStep",
+    "fmi3DeserializeFMUState",
+    "fmi3DoStep",
+    "fmi3EnterConfigurationMode",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3EnterEventMode",
+    "fmi3EnterInitializationMode",
+    "fmi3EnterStepMode",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3ExitConfigurationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3FreeFMUState",
+    "fmi3FreeInstance",
+    "fmi3GetAdjointDerivative",
+    "fmi3GetBinary",
+    "fmi3GetBoolean",
+    "fmi3GetClock",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetEventIndicators",
+    "fmi3GetFMUState",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt16",
+    "fmi3GetInt32",
+    "fmi3GetInt64",
+    "fmi3GetInt8",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetOutputDerivatives",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3GetString",
+    "fmi3GetUInt16",
+    "fmi3GetUInt32",
+    "fmi3GetUInt64",
+    "fmi3GetUInt8",
+    "fmi3GetVariableDependencies",
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3Reset",
+    "fmi3SerializeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SetBinary",
+    "fmi3SetBoolean",
+    "fmi3SetClock",
+    "fmi3SetContinuousStates",
+    "fmi3SetDebugLogging",
+    "fmi3SetFMUState",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt16",
+    "fmi3SetInt32",
+    "fmi3SetInt64",
+    "fmi3SetInt8",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3SetString",
+    "fmi3SetTime",
+    "fmi3SetUInt16",
+    "fmi3SetUInt32",
+    "fmi3SetUInt64",
+    "fmi3SetUInt8",
+    "fmi3Terminate",
+    "fmi3UpdateDiscreteStates",
+];
+
 #[test]
-fn exports_the_34_functions_and_nothing_else() {
+fn exports_the_34_fmi2_and_75_fmi3_functions_and_nothing_else() {
     let out = std::process::Command::new("nm")
         .args(["-D", "--defined-only"])
         .arg(library_path())
@@ -21,9 +101,21 @@ fn exports_the_34_functions_and_nothing_else() {
         .collect();
     let fmi: Vec<&&str> = symbols.iter().filter(|s| s.starts_with("fmi2")).collect();
     assert_eq!(fmi.len(), 34, "{fmi:?}");
-    let other: Vec<&&str> = symbols.iter().filter(|s| !s.starts_with("fmi2")).collect();
+    let mut fmi3: Vec<&str> = symbols
+        .iter()
+        .copied()
+        .filter(|s| s.starts_with("fmi3"))
+        .collect();
+    fmi3.sort_unstable();
+    let mut expected = FMI3_FUNCTIONS;
+    expected.sort_unstable();
+    assert_eq!(fmi3, expected);
+    let other: Vec<&&str> = symbols
+        .iter()
+        .filter(|s| !s.starts_with("fmi2") && !s.starts_with("fmi3"))
+        .collect();
     assert!(other.is_empty(), "unexpected exports: {other:?}");
-    // And every one resolves (Api::load looks each up).
+    // And every fmi2 one resolves (Api::load looks each up).
     let _ = Api::load();
 }
 

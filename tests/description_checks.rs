@@ -206,3 +206,118 @@ fn guid_follows_the_content() {
     assert_eq!(a.len(), 38);
     assert!(a.starts_with('{') && a.ends_with('}'));
 }
+
+/// The FMI 3.0 description generated from `xml`, with the source it came from.
+fn fmi3_of(xml: &str) -> (build_script::ModelDescription, String) {
+    let md = check_description(xml).unwrap_or_else(|e| panic!("{e:?}"));
+    let generated = build_script::fmi3::fmi3_description(xml, &md, "{token}");
+    (md, generated)
+}
+
+#[test]
+fn the_fmi3_description_is_generated_and_checked_against_the_source() {
+    let xml = real_description();
+    let (md, generated) = fmi3_of(&xml);
+    build_script::fmi3::check_fmi3(&generated, &md, "{token}").unwrap_or_else(|e| panic!("{e:?}"));
+    assert!(
+        generated.contains(r#"fmiVersion="3.0""#)
+            && generated.contains(r#"instantiationToken="{token}""#)
+    );
+    assert!(generated.contains(
+        r#"<Float64 name="contact.tau" valueReference="1500" description="Longitudinal stress at x = a*(1 - (i - 1)/20), element i = 1..41""#
+    ));
+    assert!(generated.contains(r#"<Dimension start="41"/>"#));
+    assert!(generated.contains(r#"<Int32 name="wheel.mode" valueReference="104""#));
+    assert!(generated.contains(r#"<Boolean name="init.steady" valueReference="200""#));
+    // FMI 2.0's CoSimulation attributes that FMI 3.0 dropped are not carried over.
+    assert!(
+        !generated.contains("canInterpolateInputs")
+            && !generated.contains("canNotUseMemoryManagementFunctions")
+    );
+    assert!(!generated.contains("contact.x[2]"));
+}
+
+#[test]
+fn the_fmi3_check_finds_what_the_generator_could_get_wrong() {
+    let xml = real_description();
+    let (md, generated) = fmi3_of(&xml);
+    let errors_after = |from: &str, to: &str| {
+        assert!(generated.contains(from), "test fixture: {from:?}");
+        build_script::fmi3::check_fmi3(&generated.replacen(from, to, 1), &md, "{token}")
+            .err()
+            .unwrap_or_default()
+    };
+    let expect = |from: &str, to: &str, expected: &str| {
+        let errors = errors_after(from, to);
+        assert!(
+            errors.iter().any(|e| e.contains(expected)),
+            "{expected:?} not in {errors:?}"
+        );
+    };
+    expect(
+        r#"name="tire.R0" valueReference="1""#,
+        r#"name="tire.R0" valueReference="99""#,
+        r#""tire.R0" has another value reference"#,
+    );
+    expect(
+        r#"start="0.2828""#,
+        r#"start="0.3""#,
+        r#""tire.R0" has another start"#,
+    );
+    expect(
+        r#"<Dimension start="41"/>"#,
+        r#"<Dimension start="40"/>"#,
+        r#""contact.x" (40 values) is not the source's"#,
+    );
+    expect(
+        r#"<Output valueReference="30"/>"#,
+        "",
+        "<Output> must list every output once",
+    );
+    expect(
+        r#"<InitialUnknown valueReference="30"/>"#,
+        "",
+        "<InitialUnknown> must list the calculated outputs",
+    );
+    expect(
+        r#"<Int32 name="wheel.mode""#,
+        r#"<Float64 name="wheel.mode""#,
+        r#""wheel.mode" has another type"#,
+    );
+    expect(r#"unit="N.m""#, r#"unit="Nm""#, "uses undefined unit");
+    expect(
+        r#"name="time" valueReference="0" causality="independent""#,
+        r#"name="time" valueReference="0" causality="local""#,
+        "exactly one independent variable",
+    );
+    expect(
+        r#"name="time" valueReference="0""#,
+        r#"name="time" valueReference="1""#,
+        "value reference 1 used twice",
+    );
+    expect(
+        r#"hasEventMode="false""#,
+        r#"hasEventMode="true""#,
+        "hasEventMode",
+    );
+}
+
+#[test]
+fn array_elements_must_run_on_from_the_first() {
+    let xml = real_description();
+    let md = check_description(&xml.replacen(
+        r#"name="contact.x[2]" valueReference="1001""#,
+        r#"name="contact.x[2]" valueReference="1999""#,
+        1,
+    ))
+    .unwrap_or_else(|e| panic!("{e:?}"));
+    let errors = build_script::fmi3::fmi3_variables(&md)
+        .err()
+        .unwrap_or_default();
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.contains(r#""contact.x[2]" has value reference 1999, expected 1001"#)),
+        "{errors:?}"
+    );
+}

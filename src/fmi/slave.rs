@@ -138,10 +138,12 @@ pub const MAX_STEP_S: f64 = 10.0;
 const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Slave {
-    pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Slave {
+    /// A new instance, made by the export `instantiate` (fmi2Instantiate or
+    /// fmi3InstantiateCoSimulation).
+    pub fn new(sink: Box<dyn LogSink>, logging_on: bool, instantiate: &'static str) -> Slave {
         Slave {
             sink,
-            calling: "fmi2Instantiate",
+            calling: instantiate,
             filter: LogFilter {
                 debug_logging: logging_on,
                 enabled: [true; 5],
@@ -601,7 +603,7 @@ impl Slave {
                     model.clone_from(saved);
                 }
                 return Err(Failure::discard(format!(
-                "step from {communication_point_s} s not completed: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the instance stays at t = {} s (fmi2LastSuccessfulTime)",
+                "step from {communication_point_s} s not completed: {e}; inputs Fz = {} N, pa = {} Pa, V = {} m/s, omega = {} rad/s, Tb = {} N.m; the instance stays at t = {} s, its last successful time",
                 start.load_n, start.inflation_pa, start.speed_m_per_s, start.wheel_speed_rad_per_s, start.brake_torque_nm, self.core.time_s
             )));
             }

@@ -153,4 +153,33 @@ pub mod rules {
     pub const fmi2GetIntegerStatus: Rule = stays(STATUS);
     pub const fmi2GetBooleanStatus: Rule = stays(STATUS);
     pub const fmi2GetStringStatus: Rule = stays(STATUS);
+
+    // FMI 3.0, on the same states: StepComplete is FMI 3.0's Step Mode, and the error state
+    // plays its Terminated after an fmi3Error (Get, Reset, FMU states and FreeInstance only).
+    // Where the two standards agree, the FMI 3.0 rule is the FMI 2.0 one.
+    pub const fmi3SetDebugLogging: Rule = fmi2SetDebugLogging;
+    /// Takes tolerance, start and stop: fmi2SetupExperiment and fmi2EnterInitializationMode.
+    pub const fmi3EnterInitializationMode: Rule = fmi2EnterInitializationMode;
+    pub const fmi3ExitInitializationMode: Rule = fmi2ExitInitializationMode;
+    pub const fmi3Terminate: Rule = fmi2Terminate;
+    pub const fmi3Reset: Rule = fmi2Reset;
+    /// FMI 3.0 also allows Get in Instantiated (start values; outputs from them).
+    pub const FMI3_GET: Rule = stays(INSTANTIATED | GETS);
+    pub const FMI3_SET: Rule = fmi2SetReal;
+    pub const fmi3GetFMUState: Rule = fmi2GetFMUstate;
+    pub const fmi3SetFMUState: Rule = fmi2SetFMUstate;
+    pub const fmi3FreeFMUState: Rule = fmi2FreeFMUstate;
+    pub const fmi3SerializedFMUStateSize: Rule = fmi2SerializedFMUstateSize;
+    pub const fmi3SerializeFMUState: Rule = fmi2SerializeFMUstate;
+    pub const fmi3DeserializeFMUState: Rule = fmi2DeSerializeFMUstate;
+    /// FMI 3.0: a Discard leaves the instance as it was before the call, in Step Mode, and the
+    /// importer may step again (FMI 2.0 enters StepFailed).
+    pub const fmi3DoStep: Rule = Rule {
+        allowed: STEP_COMPLETE,
+        after_success: Some(StepComplete),
+        after_discard: None,
+    };
+    /// The functions for capabilities the unit does not have (events, clocks, Model
+    /// Exchange, …): they run in every state but fatal and log why they fail.
+    pub const UNSUPPORTED: Rule = stays(ANY);
 }

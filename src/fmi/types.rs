@@ -42,3 +42,44 @@ pub const FMI2_TRUE: fmi2Boolean = 1;
 pub const FMI2_FALSE: fmi2Boolean = 0;
 /// fmi2Type
 pub const FMI2_COSIMULATION: c_int = 1;
+
+// The C types of the FMI 3.0 headers (fmi3PlatformTypes.h, fmi3FunctionTypes.h).
+
+pub type fmi3Instance = *mut c_void;
+pub type fmi3InstanceEnvironment = *mut c_void;
+pub type fmi3FMUState = *mut c_void;
+pub type fmi3ValueReference = u32;
+pub type fmi3Float32 = f32;
+pub type fmi3Float64 = f64;
+pub type fmi3Int8 = i8;
+pub type fmi3UInt8 = u8;
+pub type fmi3Int16 = i16;
+pub type fmi3UInt16 = u16;
+pub type fmi3Int32 = i32;
+pub type fmi3UInt32 = u32;
+pub type fmi3Int64 = i64;
+pub type fmi3UInt64 = u64;
+/// C `bool`, one byte; taken as a byte, so that any value the importer passes is read as
+/// true or false and never becomes an invalid Rust `bool`.
+pub type fmi3Boolean = u8;
+pub type fmi3Char = c_char;
+pub type fmi3String = *const fmi3Char;
+pub type fmi3Byte = u8;
+pub type fmi3Binary = *const fmi3Byte;
+/// C `bool`, like fmi3Boolean.
+pub type fmi3Clock = u8;
+/// fmi3IntervalQualifier and fmi3DependencyKind, C enums.
+pub type fmi3EnumRaw = c_int;
+/// The callbacks the unit never calls (intermediate update, clock update, preemption
+/// locks), kept as the pointers they are.
+pub type fmi3UnusedCallback = *const c_void;
+
+pub type fmi3LogMessageCallback = unsafe extern "C" fn(
+    environment: fmi3InstanceEnvironment,
+    status: c_int,
+    category: fmi3String,
+    message: fmi3String,
+);
+
+pub const FMI3_TRUE: fmi3Boolean = 1;
+pub const FMI3_FALSE: fmi3Boolean = 0;

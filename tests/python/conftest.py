@@ -58,6 +58,19 @@ def fmu_path():
     return fmu_file()
 
 
+def fmi3_fmu_file():
+    """The FMI 3.0 unit under test: BrakeContact-fmi3.fmu beside the FMU under test, which
+    `cargo xtask fmu` and `cargo xtask test` write from the same libraries."""
+    path = pathlib.Path(fmu_file()).with_name("BrakeContact-fmi3.fmu")
+    assert path.exists(), f"{path} is missing: run `cargo xtask fmu`"
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def fmi3_path():
+    return fmi3_fmu_file()
+
+
 @pytest.fixture(scope="session")
 def steady_reference():
     """The physics core's steady march, through `cargo xtask steady` (not through the FMU)."""

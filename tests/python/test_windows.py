@@ -53,7 +53,7 @@ def test_the_fmu_carries_both_platforms(fmu_path):
     assert "binaries/win64/BrakeContact.dll" in names
 
 
-def test_the_dll_exports_the_34_functions_and_imports_only_windows_dlls(unpacked):
+def test_the_dll_exports_the_linux_librarys_functions_and_imports_only_windows_dlls(unpacked):
     require("mingw-w64")
     dll = unpacked / "fmu" / "binaries" / "win64" / "BrakeContact.dll"
     so = unpacked / "fmu" / "binaries" / "linux64" / "BrakeContact.so"
@@ -61,7 +61,8 @@ def test_the_dll_exports_the_34_functions_and_imports_only_windows_dlls(unpacked
     table = header.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = sorted(line.split()[-1] for line in table.strip().splitlines())
     linux = sorted(line.split()[2] for line in run(["nm", "-D", "--defined-only", str(so)]).splitlines())
-    assert exports == linux and len(exports) == 34 and all(e.startswith("fmi2") for e in exports), exports
+    fmi2, fmi3 = ([e for e in exports if e.startswith(v)] for v in ("fmi2", "fmi3"))
+    assert exports == linux and (len(fmi2), len(fmi3), len(exports)) == (34, 75, 109), exports
     imports = {line.split("DLL Name:")[1].strip().lower() for line in header.splitlines() if "DLL Name:" in line}
     assert imports <= ALLOWED_IMPORTS, imports - ALLOWED_IMPORTS
 

@@ -13,7 +13,9 @@ use brake_contact::fmi::description::MODEL_IDENTIFIER;
 pub fn package() -> Result<PathBuf> {
     let linux = build_linux()?;
     let windows = build_windows(&linux.library)?;
-    pack_distributable(&linux, &windows)
+    let fmu = pack_distributable(&linux, &windows)?;
+    pack_fmi3_distributable(&linux, &windows)?;
+    Ok(fmu)
 }
 
 /// The Linux library, and the build script's output folder with the generated description.
@@ -102,6 +104,69 @@ pub fn pack_distributable(linux: &LinuxLibrary, windows_library: &Path) -> Resul
     )
 }
 
+/// target/fmu/BrakeContact-fmi3.fmu from the libraries of the FMI 2.0 unit.
+pub fn pack_fmi3_distributable(linux: &LinuxLibrary, windows_library: &Path) -> Result<PathBuf> {
+    pack_fmi3(&[
+        ("x86_64-linux", &linux.library),
+        ("x86_64-windows", windows_library),
+    ])
+}
+
+/// target/fmu/BrakeContact-fmi3.fmu: the FMI 3.0 unit, with the library of each (FMI 3.0
+/// platform tuple, library) in binaries/<tuple>/, the FMI 3.0 description the library crate
+/// generates ([`brake_contact::fmi::description::fmi3::MODEL_DESCRIPTION`]), and the FMI 2.0
+/// unit's icon, presets and page, which says which standard the archive is for.
+pub fn pack_fmi3(binaries: &[(&str, &Path)]) -> Result<PathBuf> {
+    use brake_contact::fmi::description::{fmi3, MODEL_DESCRIPTION};
+    let target = root().join("target").join("fmu").join("fmi3");
+    std::fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
+    let write = |name: &str, text: &str| -> Result<PathBuf> {
+        let path = target.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(path)
+    };
+    let description = write("modelDescription.xml", fmi3::MODEL_DESCRIPTION)?;
+    let tuples: Vec<&str> = binaries.iter().map(|(tuple, _)| *tuple).collect();
+    let page = crate::docs::index_html(MODEL_DESCRIPTION, &tuples)?.replacen(
+        "FMI 2.0 Co-Simulation.",
+        "FMI 3.0 Co-Simulation, from the description of the FMI 2.0 unit BrakeContact.fmu: the same variables, but each contact.* profile is one Float64 array of 41 values (value reference of its element 1), and time is declared (value reference 0).",
+        1,
+    );
+    let index = write("index.html", &page)?;
+    let icon = target.join("model.png");
+    crate::docs::model_png(&icon)?;
+    let resources = target.join("resources");
+    if resources.exists() {
+        std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
+    }
+    crate::fit::write_presets(&resources)?;
+    let mut libraries = Vec::new();
+    for (tuple, library) in binaries {
+        let extension = match tuple.rsplit('-').next() {
+            Some("linux") => "so",
+            Some("windows") => "dll",
+            Some("darwin") => "dylib",
+            _ => return Err(format!("{tuple} is no FMI 3.0 platform tuple")),
+        };
+        let name = format!("binaries/{tuple}/{MODEL_IDENTIFIER}.{extension}");
+        libraries.push((name, library.to_path_buf()));
+    }
+    let fmu = root()
+        .join("target")
+        .join("fmu")
+        .join(format!("{MODEL_IDENTIFIER}-fmi3.fmu"));
+    write_archive(
+        &fmu,
+        &Archive {
+            description: &description,
+            binaries: &libraries,
+            resources: &resources,
+            index: &index,
+            icon: &icon,
+        },
+    )
+}
+
 /// This machine's library, built by a plain `cargo build` for the host's own C library.
 pub struct HostLibrary {
     library: PathBuf,
@@ -177,7 +242,6 @@ fn pack_into(
 ) -> Result<PathBuf> {
     std::fs::create_dir_all(target).map_err(|e| format!("{}: {e}", target.display()))?;
     let fmu = target.join(format!("{file_stem}.fmu"));
-    let partial = target.join(format!("{file_stem}.fmu.partial"));
     let resources = target.join("resources");
     if resources.exists() {
         std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
@@ -194,8 +258,8 @@ fn pack_into(
         .map_err(|e| format!("{}: {e}", index.display()))?;
     let icon = target.join("model.png");
     crate::docs::model_png(&icon)?;
-    write_zip(
-        &partial,
+    write_archive(
+        &fmu,
         &Archive {
             description,
             binaries,
@@ -203,10 +267,17 @@ fn pack_into(
             index: &index,
             icon: &icon,
         },
-    )?;
-    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    )
+}
+
+/// Writes the archive beside `fmu` and moves it there when complete, so that `fmu` is never
+/// a partial zip.
+fn write_archive(fmu: &Path, archive: &Archive) -> Result<PathBuf> {
+    let partial = fmu.with_extension("fmu.partial");
+    write_zip(&partial, archive)?;
+    std::fs::rename(&partial, fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     eprintln!("xtask: packaged {}", fmu.display());
-    Ok(fmu)
+    Ok(fmu.to_path_buf())
 }
 
 /// The test-only build with `--features panic-probe`, linked exactly like the packaged one
@@ -261,7 +332,7 @@ fn exported_symbols(library: &Path) -> Result<Vec<String>> {
 
 /// binaries/win64: the same crate for x86_64-pc-windows-gnu with cargo-zigbuild; returns the
 /// DLL's path. zig's linker does not take rustc's export list for this target, so the DLL gets
-/// a module-definition file naming what the Linux library exports, the 34 fmi2 functions. It
+/// a module-definition file naming what the Linux library exports, the fmi2 and fmi3 functions. It
 /// builds in a target folder of its own (`windows/` in cargo's), so that it can run beside the
 /// other builds: on a fresh machine zig first compiles the MinGW C runtime, on one core.
 pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {

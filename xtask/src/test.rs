@@ -99,6 +99,7 @@ pub fn command(args: &[String]) -> Result {
     let packaged = windows.and_then(|windows| {
         run.phase("package the FMU (both platforms)", || {
             let fmu = fmu::pack_distributable(&linux, &windows)?;
+            fmu::pack_fmi3_distributable(&linux, &windows)?;
             match &linux_only {
                 Some(tested) => fmu::same_entries(tested, &fmu)?,
                 None => return Err("no Linux-only archive to compare with".into()),

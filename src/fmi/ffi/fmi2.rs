@@ -4,7 +4,7 @@
 use std::ffi::{c_char, c_int, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::{text, texts, Handle};
+use super::{log_line, text, texts, Handle};
 use crate::fmi::description::{GUID, MODEL_IDENTIFIER};
 use crate::fmi::slave::{LogSink, Slave};
 use crate::fmi::status::{Category, Failure, Status};
@@ -19,9 +19,7 @@ struct CallbackSink {
 
 impl LogSink for CallbackSink {
     fn emit(&self, function: &str, status: Status, category: Category, message: &str) {
-        let line = format!("{function}: {message}").replace('\0', " ");
-        let line = CString::new(line).unwrap_or_default();
-        let category = CString::new(category.name()).unwrap_or_default();
+        let (line, category) = log_line(function, category, message);
         // SAFETY: the importer gave this logger with this environment at instantiation and
         // keeps both valid while the instance lives; every string is NUL-terminated and the
         // "%s" format makes the message pass through vsnprintf untouched.
@@ -101,7 +99,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ))
             }
         }
-        Some(Slave::new(Box::new(sink), logging_on != FMI2_FALSE))
+        Some(Slave::new(
+            Box::new(sink),
+            logging_on != FMI2_FALSE,
+            "fmi2Instantiate",
+        ))
     }));
     match made {
         Ok(Some(slave)) => slave.into_raw(),

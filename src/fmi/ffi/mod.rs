@@ -1,16 +1,18 @@
-//! The C ABI ([`fmi2`]): the only unsafe code of the crate.
+//! The C ABI, FMI 2.0 ([`fmi2`]) and FMI 3.0 ([`fmi3`]) side by side on one [`Slave`]: the
+//! only unsafe code of the crate.
 //!
 //! Each instance export is a few lines made by `fmi_export!`, which turns the instance
 //! pointer into a `&mut Slave` (NULL → error) and runs the body under `guarded`: the
 //! state-machine check of the export's [`Rule`], `catch_unwind` (a panic becomes the fatal
 //! status and a log line), the log line of a failure with the export's name in front, and the
 //! state the outcome leads to ([`state::after`], the one status-to-state policy). C arrays
-//! become slices through `c_array!` alone.
+//! become slices through `c_array!` alone. Both versions share all of it: their status codes
+//! have the same values and their instance and FMU-state handles are both `void*`.
 
 // Every unsafe block says why it is sound.
 #![deny(clippy::undocumented_unsafe_blocks)]
 
-use std::ffi::{c_char, c_int, c_void, CStr};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::slave::Slave;
@@ -93,6 +95,16 @@ macro_rules! c_array {
         // SAFETY: as above; `output` refuses NULL with n > 0.
         unsafe { $crate::fmi::ffi::output($ptr, $n, stringify!($ptr)) }?
     };
+}
+
+/// A log line with the export's name in front, and its category, as C strings (a NUL in
+/// the message becomes a space).
+fn log_line(function: &str, category: Category, message: &str) -> (CString, CString) {
+    let line = format!("{function}: {message}").replace('\0', " ");
+    (
+        CString::new(line).unwrap_or_default(),
+        CString::new(category.name()).unwrap_or_default(),
+    )
 }
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
@@ -207,8 +219,14 @@ unsafe fn texts(strings: &[*const c_char]) -> FmiResult<Vec<String>> {
 
 /// Defines `#[no_mangle] extern "C" fn $name(instance, args…) -> status` whose body runs
 /// with `$slave: &mut Slave` under `guarded` and `rules::$name`.
+///
+/// `fmi_export!($name(args…) under RULE |slave| { … })` takes `rules::RULE` instead, for the
+/// exports that share one.
 macro_rules! fmi_export {
     ($name:ident($($arg:ident: $ty:ty),* $(,)?) |$slave:ident| $body:block) => {
+        fmi_export!($name($($arg: $ty),*) under $name |$slave| $body);
+    };
+    ($name:ident($($arg:ident: $ty:ty),* $(,)?) under $rule:ident |$slave:ident| $body:block) => {
         /// FMI export; see the standard for the contract on its arguments.
         ///
         /// # Safety
@@ -221,7 +239,7 @@ macro_rules! fmi_export {
             let body = |$slave: &mut $crate::fmi::slave::Slave| -> $crate::fmi::status::FmiResult { $body };
             // SAFETY: `instance` is what the Instantiate export returned, by the API contract.
             unsafe {
-                $crate::fmi::ffi::guarded(instance, stringify!($name), &$crate::fmi::state::rules::$name, body)
+                $crate::fmi::ffi::guarded(instance, stringify!($name), &$crate::fmi::state::rules::$rule, body)
             }
         }
     };
@@ -321,5 +339,7 @@ fn deserialize_state(bytes: *const u8, size: usize, state: *mut *mut c_void) -> 
 }
 
 pub mod fmi2;
+pub mod fmi3;
 
 pub use fmi2::*;
+pub use fmi3::*;
