@@ -228,6 +228,13 @@ def test_fmu_state_round_trip_and_serialization(fmu_path, fmi3_path):
         other.time = saved_time
         assert run(other, 50, 100) == first
         other.fmu.freeFMUState(restored)
+    # The state is the instance's, not the standard's: the FMI 2.0 unit continues from it too.
+    with TireFMU(fmu_path, integrated(fmu_path), name="fmi2") as fmi2:
+        restored = fmi2.fmu.deSerializeFMUstate(data)
+        fmi2.fmu.setFMUstate(restored)
+        fmi2.time = saved_time
+        assert run(fmi2, 50, 100) == first
+        fmi2.fmu.freeFMUstate(restored)
 
 
 def test_bad_values_are_refused_naming_variable_value_and_range_and_change_nothing(fmu_path, fmi3_path):
