@@ -1,4 +1,5 @@
-//! The FMI 2.0 co-simulation state machine: one bit per state, one mask per function.
+//! The co-simulation state machine: one bit per state (FMI 2.0's names), one mask per
+//! function of FMI 2.0 and FMI 3.0.
 
 use super::status::{Failure, Status};
 
