@@ -1,6 +1,7 @@
 //! The FFI layer under Miri (`cargo xtask miri`): the exports called as Rust functions through
 //! a lifecycle, getters and setters with NULL and short arrays, FMU states got, set, freed and
-//! serialized, and log messages with `%` in them. Natively these run in the normal suite too.
+//! serialized, and log messages with `%` in them; the FMI 3.0 exports through a lifecycle with
+//! arrays, out-arguments and NULLs. Natively these run in the normal suite too.
 //!
 //! Under Miri the logger is a real C-variadic function (nightly's `c_variadic`): Miri checks
 //! that a variadic call reaches a variadic callee, as an importer's logger is.
@@ -138,4 +139,137 @@ fn lifecycle_states_and_bad_arrays() {
             "{logged:?}"
         );
     }
+}
+
+/// The FMI 3.0 logMessage callback: not variadic, the message as it is.
+unsafe extern "C" fn message_logger(
+    environment: *mut std::ffi::c_void,
+    _status: c_int,
+    _category: *const std::ffi::c_char,
+    message: *const std::ffi::c_char,
+) {
+    // SAFETY: the environment is the test's Vec, the message a NUL-terminated string.
+    unsafe {
+        let lines = &mut *environment.cast::<Vec<String>>();
+        lines.push(
+            std::ffi::CStr::from_ptr(message)
+                .to_string_lossy()
+                .into_owned(),
+        );
+    }
+}
+
+#[test]
+fn fmi3_lifecycle_arrays_and_out_arguments() {
+    use brake_contact::fmi::description::{fmi3, GUID};
+    let mut lines: Vec<String> = Vec::new();
+    let name = CString::new("fmi3").unwrap();
+    let token = CString::new(GUID).unwrap();
+    unsafe {
+        let c = fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            (&mut lines as *mut Vec<String>).cast(),
+            Some(message_logger),
+            std::ptr::null(),
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 1, 1.0), 0);
+        assert_eq!(fmi3ExitInitializationMode(c), 0);
+        let (mut event, mut terminate, mut early, mut last) = (1u8, 1u8, 1u8, f64::NAN);
+        assert_eq!(
+            fmi3DoStep(
+                c,
+                0.0,
+                1e-3,
+                1,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last
+            ),
+            0
+        );
+        assert_eq!((event, terminate, early, last), (0, 0, 0, 1e-3));
+        // A profile array and a scalar in one call: 41 + 1 values.
+        let refs = [vr("contact.tau[1]"), vr("Fx")];
+        assert!(matches!(
+            fmi3::float64_reference(refs[0]),
+            Some(fmi3::Float64Reference::Elements { count: 41, .. })
+        ));
+        let mut values = [f64::NAN; 42];
+        assert_eq!(
+            fmi3GetFloat64(c, refs.as_ptr(), 2, values.as_mut_ptr(), 42),
+            0
+        );
+        assert!(values.iter().all(|v| v.is_finite()) && values[41] < 0.0);
+        // NULL out-arguments and arrays: fmi3Error, before anything is stepped or read.
+        let null = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DoStep(
+                c,
+                1e-3,
+                1e-3,
+                1,
+                null,
+                &mut terminate,
+                &mut early,
+                &mut last
+            ),
+            3
+        );
+        assert_eq!(fmi3Reset(c), 0);
+        assert_eq!(
+            fmi3SetFloat64(c, std::ptr::null(), 1, values.as_ptr(), 1),
+            3
+        );
+        assert_eq!(fmi3Reset(c), 0);
+        // Get is allowed in Instantiated (FMI 3.0); 41 values for 42 is refused.
+        assert_eq!(
+            fmi3GetFloat64(c, refs.as_ptr(), 2, values.as_mut_ptr(), 41),
+            3
+        );
+        assert_eq!(fmi3GetFloat64(c, std::ptr::null(), 0, null.cast(), 0), 0);
+        // States through the shared bodies.
+        assert_eq!(fmi3Reset(c), 0);
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi3ExitInitializationMode(c), 0);
+        let mut state: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(c, &mut state), 0);
+        let mut size = 0usize;
+        assert_eq!(fmi3SerializedFMUStateSize(c, state, &mut size), 0);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(fmi3SerializeFMUState(c, state, bytes.as_mut_ptr(), size), 0);
+        let mut back: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(c, bytes.as_ptr(), size, &mut back),
+            0
+        );
+        assert_eq!(fmi3SetFMUState(c, back), 0);
+        assert_eq!(fmi3FreeFMUState(c, &mut back), 0);
+        assert_eq!(fmi3FreeFMUState(c, &mut state), 0);
+        assert!(state.is_null() && back.is_null());
+        // An export for a capability the unit lacks: fmi3Error with the reason.
+        assert_eq!(fmi3EnterEventMode(c), 3);
+        fmi3FreeInstance(c);
+    }
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("fmi3DoStep: eventHandlingNeeded is NULL")),
+        "{lines:?}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("fmi3EnterEventMode: not supported by BrakeContact")),
+        "{lines:?}"
+    );
 }

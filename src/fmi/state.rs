@@ -184,3 +184,33 @@ pub mod rules {
     /// Exchange, …): they run in every state but fatal and log why they fail.
     pub const UNSUPPORTED: Rule = stays(ANY);
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// FMI 2.0 (section 4.2.4) sends a discarded step to StepFailed; FMI 3.0 (section 4.2.1,
+    /// fmi3DoStep) lets it leave the FMU as before the call, in Step Mode.
+    #[test]
+    fn a_discarded_step_fails_in_fmi2_and_stays_in_step_mode_in_fmi3() {
+        let now = MachineState::StepComplete;
+        assert_eq!(
+            after(&rules::fmi2DoStep, now, Status::Discard),
+            MachineState::StepFailed
+        );
+        assert_eq!(after(&rules::fmi3DoStep, now, Status::Discard), now);
+        for rule in [rules::fmi2DoStep, rules::fmi3DoStep] {
+            assert_eq!(after(&rule, now, Status::Ok), now);
+            assert_eq!(after(&rule, now, Status::Error), MachineState::Error);
+        }
+    }
+
+    /// FMI 3.0 lists Get in Instantiated; FMI 2.0 does not.
+    #[test]
+    fn get_in_instantiated_only_in_fmi3() {
+        let instantiated = MachineState::Instantiated;
+        assert!(!instantiated.allows(rules::fmi2GetReal.allowed));
+        assert!(instantiated.allows(rules::FMI3_GET.allowed));
+        assert!(!MachineState::Fatal.allows(rules::FMI3_GET.allowed));
+    }
+}

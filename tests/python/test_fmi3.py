@@ -349,6 +349,7 @@ def test_instantiation_refuses_what_the_unit_does_not_do(fmi3_path):
     # Early return allowed: accepted, and never used.
     fine = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmi3_path), modelIdentifier="BrakeContact", instanceName="early")
     fine.instantiate(earlyReturnAllowed=True, logMessage=log)
+    assert fine.getVersion() == "3.0"
     fine.enterInitializationMode(startTime=0.0, stopTime=0.01)
     fine.exitInitializationMode()
     assert fine.doStep(0.0, 0.005) == (False, False, False, 0.005)

@@ -386,10 +386,10 @@ fmi_export!(fmi3DeserializeFMUState(bytes: *const fmi3Byte, size: usize, state: 
 });
 
 fmi_export!(fmi3DoStep(current: fmi3Float64, h: fmi3Float64, _no_set_prior: fmi3Boolean, event_handling_needed: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean, early_return: *mut fmi3Boolean, last_successful_time: *mut fmi3Float64) |slave| {
-    let event_handling_needed = c_array!(mut event_handling_needed, 1);
-    let terminate_simulation = c_array!(mut terminate_simulation, 1);
-    let early_return = c_array!(mut early_return, 1);
-    let last_successful_time = c_array!(mut last_successful_time, 1);
+    let event_handling_needed = c_array!(mut event_handling_needed, 1, "eventHandlingNeeded");
+    let terminate_simulation = c_array!(mut terminate_simulation, 1, "terminateSimulation");
+    let early_return = c_array!(mut early_return, 1, "earlyReturn");
+    let last_successful_time = c_array!(mut last_successful_time, 1, "lastSuccessfulTime");
     let outcome = slave.do_step(current, h);
     // No events, no request to stop, no early return: the step is taken whole or, on
     // Discard, not at all, and the time says which.

@@ -83,8 +83,12 @@ macro_rules! try_handle {
 
 /// `c_array!(ptr, n)`: the importer's C array as `&[T]`; `c_array!(mut ptr, n)` as
 /// `&mut [T]`. (NULL, 0) is the empty slice; NULL with n > 0 fails the call with an error that
-/// names the argument.
+/// names the argument (`c_array!(mut ptr, n, "name")` names it as the C API does).
 macro_rules! c_array {
+    (mut $ptr:ident, $n:expr, $name:literal) => {
+        // SAFETY: as below; `output` refuses NULL with n > 0.
+        unsafe { $crate::fmi::ffi::output($ptr, $n, $name) }?
+    };
     ($ptr:ident, $n:expr) => {
         // SAFETY: the contract of every export is the FMI C API's: an array argument is NULL
         // or points to as many valid elements as its length argument says, for the whole
