@@ -202,6 +202,39 @@ def test_abs_like_run_with_the_integrated_wheel_gives_the_fmi2_units_bits(fmu_pa
     assert max(spins) - min(spins) > 1.0, "the integrated wheel follows the brake torque"
 
 
+def ecos_run(path, start, steps, names):
+    """ecos (ecospy, through fmi4c for FMI 3.0) on one unit: the ABS-like inputs, 1 ms steps."""
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    structure = EcosSimulationStructure()
+    structure.add_model("tire", path)
+    structure.add_parameter_set("start", {f"tire::{k}": v for k, v in start.items()})
+    sim = EcosSimulation(structure=structure, step_size=1e-3)
+    sim.init(parameter_set="start")
+    rows = []
+    try:
+        for k in range(steps):
+            for n, value in abs_like_inputs(k).items():
+                assert sim.set_real(f"tire::{n}", float(value)) is not False, n
+            sim.step()
+            rows.append([sim.get_real(f"tire::{n}") for n in names] + [sim.get_integer("tire::wheel.mode")])
+    finally:
+        sim.terminate()
+        sim.free()
+    return rows
+
+
+def test_ecos_runs_the_fmi3_unit_with_the_fmi2_units_bits(fmu_path, fmi3_path):
+    # ecos takes FMI 3.0 scalars only: it reads no arrays (fmi4c asks for one value per
+    # reference, which the unit refuses for a profile), so the profiles are left out here.
+    names = ["Fx", "mu", "slip", "omegaWheel", "omegaDot", "xC", "adhesionFraction", "frictionPower"]
+    start = {**integrated(fmu_path), "V": 30.0}
+    fmi2 = ecos_run(fmu_path, start, 200, names)
+    fmi3 = ecos_run(fmi3_path, start, 200, names)
+    assert fmi3[-1][-1] == selector(fmu_path, "wheel.mode", "integrated")
+    assert_same_bits(names + ["wheel.mode"], fmi2, fmi3)
+
+
 def test_fmu_state_round_trip_and_serialization(fmu_path, fmi3_path):
     names = ["Fx", "omegaWheel", "slip", "contact.tau[17]"]
 
