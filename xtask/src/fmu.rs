@@ -127,8 +127,15 @@ pub fn pack_fmi3(binaries: &[(&str, &Path)]) -> Result<PathBuf> {
     };
     let description = write("modelDescription.xml", fmi3::MODEL_DESCRIPTION)?;
     let tuples: Vec<&str> = binaries.iter().map(|(tuple, _)| *tuple).collect();
-    let page = crate::docs::index_html(MODEL_DESCRIPTION, &tuples)?.replacen(
-        "FMI 2.0 Co-Simulation.",
+    let page = crate::docs::index_html(MODEL_DESCRIPTION, &tuples)?;
+    let standard = "FMI 2.0 Co-Simulation.";
+    if !page.contains(standard) {
+        return Err(format!(
+            "the page names no {standard:?} to make the FMI 3.0 one's"
+        ));
+    }
+    let page = page.replacen(
+        standard,
         "FMI 3.0 Co-Simulation, from the description of the FMI 2.0 unit BrakeContact.fmu: the same variables, but each contact.* profile is one Float64 array of 41 values (value reference of its element 1), and time is declared (value reference 0).",
         1,
     );
