@@ -1,4 +1,7 @@
-//! The FMI 2.0 co-simulation state machine: one bit per state, one mask per function.
+//! The co-simulation state machine: one bit per state (FMI 2.0's names), one mask per
+//! function of FMI 2.0 and FMI 3.0.
+
+use super::status::{Failure, Status};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MachineState {
@@ -37,6 +40,13 @@ impl MachineState {
     pub fn allows(self, mask: u32) -> bool {
         self.bit() & mask != 0
     }
+
+    /// The refusal of a call this state does not allow.
+    pub fn illegal_call(self) -> Failure {
+        Failure::error(format!(
+            "illegal call sequence (not allowed in state {self:?})"
+        ))
+    }
 }
 
 /// What a call does to the state machine (FMI 2.0, section 4.2.4, and the policy below).
@@ -59,8 +69,7 @@ pub struct Rule {
 /// - fmi2Error: the error state; the data are as before the call, so fmi2SetFMUstate or
 ///   fmi2Reset continue from there;
 /// - fmi2Fatal (a caught panic): the fatal state, which only fmi2FreeInstance leaves.
-pub fn after(rule: &Rule, now: MachineState, status: super::status::Status) -> MachineState {
-    use super::status::Status;
+pub fn after(rule: &Rule, now: MachineState, status: Status) -> MachineState {
     match status {
         Status::Ok | Status::Warning => rule.after_success.unwrap_or(now),
         Status::Discard => rule.after_discard.unwrap_or(now),
@@ -145,4 +154,63 @@ pub mod rules {
     pub const fmi2GetIntegerStatus: Rule = stays(STATUS);
     pub const fmi2GetBooleanStatus: Rule = stays(STATUS);
     pub const fmi2GetStringStatus: Rule = stays(STATUS);
+
+    // FMI 3.0, on the same states: StepComplete is FMI 3.0's Step Mode, and the error state
+    // plays its Terminated after an fmi3Error (Get, Reset, FMU states and FreeInstance only).
+    // Where the two standards agree, the FMI 3.0 rule is the FMI 2.0 one.
+    pub const fmi3SetDebugLogging: Rule = fmi2SetDebugLogging;
+    /// Takes tolerance, start and stop: fmi2SetupExperiment and fmi2EnterInitializationMode.
+    pub const fmi3EnterInitializationMode: Rule = fmi2EnterInitializationMode;
+    pub const fmi3ExitInitializationMode: Rule = fmi2ExitInitializationMode;
+    pub const fmi3Terminate: Rule = fmi2Terminate;
+    pub const fmi3Reset: Rule = fmi2Reset;
+    /// FMI 3.0 also allows Get in Instantiated (start values; outputs from them).
+    pub const FMI3_GET: Rule = stays(INSTANTIATED | GETS);
+    pub const FMI3_SET: Rule = fmi2SetReal;
+    pub const fmi3GetFMUState: Rule = fmi2GetFMUstate;
+    pub const fmi3SetFMUState: Rule = fmi2SetFMUstate;
+    pub const fmi3FreeFMUState: Rule = fmi2FreeFMUstate;
+    pub const fmi3SerializedFMUStateSize: Rule = fmi2SerializedFMUstateSize;
+    pub const fmi3SerializeFMUState: Rule = fmi2SerializeFMUstate;
+    pub const fmi3DeserializeFMUState: Rule = fmi2DeSerializeFMUstate;
+    /// FMI 3.0: a Discard leaves the instance as it was before the call, in Step Mode, and the
+    /// importer may step again (FMI 2.0 enters StepFailed).
+    pub const fmi3DoStep: Rule = Rule {
+        allowed: STEP_COMPLETE,
+        after_success: Some(StepComplete),
+        after_discard: None,
+    };
+    /// The functions for capabilities the unit does not have (events, clocks, Model
+    /// Exchange, …): they run in every state but fatal and log why they fail.
+    pub const UNSUPPORTED: Rule = stays(ANY);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// FMI 2.0 (section 4.2.4) sends a discarded step to StepFailed; FMI 3.0 (section 4.2.1,
+    /// fmi3DoStep) lets it leave the FMU as before the call, in Step Mode.
+    #[test]
+    fn a_discarded_step_fails_in_fmi2_and_stays_in_step_mode_in_fmi3() {
+        let now = MachineState::StepComplete;
+        assert_eq!(
+            after(&rules::fmi2DoStep, now, Status::Discard),
+            MachineState::StepFailed
+        );
+        assert_eq!(after(&rules::fmi3DoStep, now, Status::Discard), now);
+        for rule in [rules::fmi2DoStep, rules::fmi3DoStep] {
+            assert_eq!(after(&rule, now, Status::Ok), now);
+            assert_eq!(after(&rule, now, Status::Error), MachineState::Error);
+        }
+    }
+
+    /// FMI 3.0 lists Get in Instantiated; FMI 2.0 does not.
+    #[test]
+    fn get_in_instantiated_only_in_fmi3() {
+        let instantiated = MachineState::Instantiated;
+        assert!(!instantiated.allows(rules::fmi2GetReal.allowed));
+        assert!(instantiated.allows(rules::FMI3_GET.allowed));
+        assert!(!MachineState::Fatal.allows(rules::FMI3_GET.allowed));
+    }
 }

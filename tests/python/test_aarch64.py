@@ -127,3 +127,30 @@ def test_fmpy_on_an_aarch64_host_loads_an_fmi2_library_from_linux64_only(fmu_pat
     # aarch64-linux alone: the pre-check rejects the archive, and the loader looks in linux64.
     assert alone["supported"] == [] and "on the current platform (linux64)" in alone["simulate"], alone
     assert "Cannot find shared library" in alone["load"] and LINUX64 in alone["load"], alone["load"]
+
+
+FMPY3_ON_AARCH64 = """
+import json, platform, sys
+platform.machine = lambda: "aarch64"
+from fmpy import extract, read_model_description, supported_platforms
+from fmpy.fmi3 import FMU3Slave
+
+path = sys.argv[2]
+md = read_model_description(path)
+try:
+    FMU3Slave(guid=md.guid, unzipDirectory=extract(path, unzipdir=sys.argv[1]),
+              modelIdentifier=md.coSimulation.modelIdentifier)
+    loaded = "loaded"
+except Exception as e:
+    loaded = str(e)
+print(json.dumps({"supported": supported_platforms(path), "load": loaded}))
+"""
+
+
+def test_fmpy_on_an_aarch64_host_loads_the_fmi3_library_from_aarch64_linux(fmi3_path, tmp_path):
+    script = [sys.executable, "-c", FMPY3_ON_AARCH64, str(tmp_path / "unzipped"), str(fmi3_path)]
+    report = json.loads(subprocess.run(script, check=True, capture_output=True, text=True).stdout)
+    # The pre-check passes on x86_64-linux's library; the FMI 3.0 loader then opens
+    # aarch64-linux's, which this x86-64 host refuses to load (an aarch64 host loads it).
+    assert "linux64" in report["supported"], report
+    assert AARCH64 in report["load"] and "x86_64-linux" not in report["load"], report["load"]

@@ -410,8 +410,9 @@ fn profile_table(profiles: &[Profile]) -> String {
 
 /// documentation/index.html from the packaged description, the README's introduction,
 /// examples, importer notes and wheel modes, docs/model.md and docs/limitations.md; the header
-/// names the platform folders the archive carries (`platforms`).
-pub fn index_html(description_xml: &str, platforms: &[&str]) -> Result<String> {
+/// names the standard of the archive (`standard`, a sentence) and the platform folders it
+/// carries (`platforms`).
+pub fn index_html(description_xml: &str, standard: &str, platforms: &[&str]) -> Result<String> {
     let md: Description =
         quick_xml::de::from_str(description_xml).map_err(|e| format!("modelDescription: {e}"))?;
     let readme =
@@ -426,7 +427,7 @@ pub fn index_html(description_xml: &str, platforms: &[&str]) -> Result<String> {
     let mut html = String::new();
     let _ = write!(
         html,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name} {version}</title>\n<style>\nbody {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.45; color: #222; }}\ntable {{ border-collapse: collapse; font-size: 0.85em; margin: 1em 0; }}\nth, td {{ border: 1px solid #bbb; padding: 0.25em 0.5em; vertical-align: top; text-align: left; }}\nth {{ background: #eef2f7; }}\ncode {{ background: #f4f4f4; }}\npre {{ background: #f4f4f4; padding: 0.5em; overflow-x: auto; }}\nheader {{ display: flex; gap: 1.5em; align-items: center; }}\n</style>\n</head>\n<body>\n<header><img src=\"../model.png\" alt=\"contact pressure and shear stress\" width=\"128\" height=\"128\"><div><h1>{name}</h1><p>{description}</p><p>Version {version}, GUID <code>{guid}</code>. FMI 2.0 Co-Simulation. This archive carries binaries for {platforms}.</p></div></header>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name} {version}</title>\n<style>\nbody {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.45; color: #222; }}\ntable {{ border-collapse: collapse; font-size: 0.85em; margin: 1em 0; }}\nth, td {{ border: 1px solid #bbb; padding: 0.25em 0.5em; vertical-align: top; text-align: left; }}\nth {{ background: #eef2f7; }}\ncode {{ background: #f4f4f4; }}\npre {{ background: #f4f4f4; padding: 0.5em; overflow-x: auto; }}\nheader {{ display: flex; gap: 1.5em; align-items: center; }}\n</style>\n</head>\n<body>\n<header><img src=\"../model.png\" alt=\"contact pressure and shear stress\" width=\"128\" height=\"128\"><div><h1>{name}</h1><p>{description}</p><p>Version {version}, GUID <code>{guid}</code>. {standard} This archive carries binaries for {platforms}.</p></div></header>\n",
         platforms = escape(&platforms.join(", ")),
         name = escape(&md.model_name),
         version = escape(&md.version),
@@ -477,7 +478,7 @@ mod tests {
     fn page() -> String {
         let xml = std::fs::read_to_string(root().join("modelDescription/modelDescription.xml"))
             .expect("the source description");
-        index_html(&xml, &["linux64", "win64"]).expect("the page")
+        index_html(&xml, "FMI 2.0 Co-Simulation.", &["linux64", "win64"]).expect("the page")
     }
 
     #[test]

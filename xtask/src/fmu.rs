@@ -21,6 +21,7 @@ pub fn package() -> Result<PathBuf> {
     let (windows, aarch64) = (windows?, aarch64?);
     let fmu = pack_distributable(&linux, &windows, &aarch64)?;
     pack_aarch64(&linux, &aarch64)?;
+    pack_fmi3_distributable(&linux, &windows, &aarch64)?;
     Ok(fmu)
 }
 
@@ -49,7 +50,8 @@ pub fn build_linux() -> Result<LinuxLibrary> {
 pub fn pack_linux_only(linux: &LinuxLibrary) -> Result<PathBuf> {
     pack_into(
         &root().join("target").join("fmu").join("linux64-only"),
-        &linux.out_dir.join("modelDescription.xml"),
+        Standard::Fmi2,
+        &linux.out_dir,
         &[(
             format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
             linux.library.clone(),
@@ -100,7 +102,8 @@ pub fn pack_distributable(
     aarch64_library: &Path,
 ) -> Result<PathBuf> {
     pack(
-        &linux.out_dir.join("modelDescription.xml"),
+        Standard::Fmi2,
+        &linux.out_dir,
         &[
             (
                 format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
@@ -128,7 +131,8 @@ pub const AARCH64_FOLDER: &str = "aarch64-linux";
 /// and one folder holds one library, so these importers need an archive of their own.
 pub fn pack_aarch64(linux: &LinuxLibrary, aarch64_library: &Path) -> Result<PathBuf> {
     pack(
-        &linux.out_dir.join("modelDescription.xml"),
+        Standard::Fmi2,
+        &linux.out_dir,
         &["linux64", AARCH64_FOLDER].map(|folder| {
             (
                 format!("binaries/{folder}/{MODEL_IDENTIFIER}.so"),
@@ -137,6 +141,58 @@ pub fn pack_aarch64(linux: &LinuxLibrary, aarch64_library: &Path) -> Result<Path
         }),
         &format!("{MODEL_IDENTIFIER}-{AARCH64_FOLDER}"),
     )
+}
+
+/// target/fmu/BrakeContact-fmi3.fmu, the FMI 3.0 unit: the FMI 2.0 unit's three libraries in
+/// their FMI 3.0 platform folders, with the FMI 3.0 description the build script generates
+/// from the same source ([`brake_contact::fmi::description::fmi3::MODEL_DESCRIPTION`]).
+pub fn pack_fmi3_distributable(
+    linux: &LinuxLibrary,
+    windows_library: &Path,
+    aarch64_library: &Path,
+) -> Result<PathBuf> {
+    let binaries = [
+        ("x86_64-linux", linux.library.as_path(), "so"),
+        ("x86_64-windows", windows_library, "dll"),
+        (AARCH64_FOLDER, aarch64_library, "so"),
+    ]
+    .map(|(tuple, library, extension)| {
+        (
+            format!("binaries/{tuple}/{MODEL_IDENTIFIER}.{extension}"),
+            library.to_path_buf(),
+        )
+    });
+    pack(
+        Standard::Fmi3,
+        &linux.out_dir,
+        &binaries,
+        &format!("{MODEL_IDENTIFIER}-fmi3"),
+    )
+}
+
+/// The standard an archive is for: which of the build script's descriptions it carries, and
+/// how its page says so.
+#[derive(Clone, Copy)]
+enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    /// The description in the build script's output folder.
+    fn description(self, out_dir: &Path) -> PathBuf {
+        match self {
+            Standard::Fmi2 => out_dir.join("modelDescription.xml"),
+            Standard::Fmi3 => out_dir.join("fmi3").join("modelDescription.xml"),
+        }
+    }
+
+    fn sentence(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "FMI 2.0 Co-Simulation.",
+            Standard::Fmi3 => "FMI 3.0 Co-Simulation, from the description of the FMI 2.0 unit BrakeContact.fmu: the same variables, but each contact.* profile is one Float64 array of 41 values (value reference of its element 1), and time is declared (value reference 0).",
+        }
+    }
 }
 
 /// This machine's library, built by a plain `cargo build` for the host's own C library.
@@ -173,7 +229,8 @@ pub fn package_host(host: HostLibrary) -> Result<PathBuf> {
         extension,
     } = host;
     pack(
-        &out_dir.join("modelDescription.xml"),
+        Standard::Fmi2,
+        &out_dir,
         &[(
             format!("binaries/{folder}/{MODEL_IDENTIFIER}.{extension}"),
             library,
@@ -194,57 +251,74 @@ fn host_platform() -> Result<(&'static str, &'static str)> {
     }
 }
 
-/// Packages `binaries` (path in the archive, file) with the description, the documentation,
-/// the icon and the presets into target/fmu/<file_stem>.fmu; returns its path.
-fn pack(description: &Path, binaries: &[(String, PathBuf)], file_stem: &str) -> Result<PathBuf> {
+/// Packages `binaries` (path in the archive, file) with the `standard`'s description, the
+/// documentation, the icon and the presets into target/fmu/<file_stem>.fmu; returns its path.
+fn pack(
+    standard: Standard,
+    out_dir: &Path,
+    binaries: &[(String, PathBuf)],
+    file_stem: &str,
+) -> Result<PathBuf> {
     pack_into(
         &root().join("target").join("fmu"),
-        description,
+        standard,
+        out_dir,
         binaries,
         file_stem,
     )
 }
 
-/// [`pack`] into `target` (with its working files: the page, the icon, the presets).
+/// Packages `binaries` with the `standard`'s description from the build script's `out_dir`
+/// into `<target>/<file_stem>.fmu`, writing its working files (the page, the icon, the
+/// presets) in `target`. The page is made from the FMI 2.0 description, which names every
+/// variable of both.
 fn pack_into(
     target: &Path,
-    description: &Path,
+    standard: Standard,
+    out_dir: &Path,
     binaries: &[(String, PathBuf)],
     file_stem: &str,
 ) -> Result<PathBuf> {
     std::fs::create_dir_all(target).map_err(|e| format!("{}: {e}", target.display()))?;
     let fmu = target.join(format!("{file_stem}.fmu"));
-    let partial = target.join(format!("{file_stem}.fmu.partial"));
     let resources = target.join("resources");
     if resources.exists() {
         std::fs::remove_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
     }
     crate::fit::write_presets(&resources)?;
     let index = target.join("index.html");
-    let xml = std::fs::read_to_string(description)
-        .map_err(|e| format!("{}: {e}", description.display()))?;
+    let fmi2_description = Standard::Fmi2.description(out_dir);
+    let xml = std::fs::read_to_string(&fmi2_description)
+        .map_err(|e| format!("{}: {e}", fmi2_description.display()))?;
     let platforms = binaries
         .iter()
         .map(|(name, library)| platform_label(name, library))
         .collect::<Result<Vec<String>>>()?;
     let platforms: Vec<&str> = platforms.iter().map(String::as_str).collect();
-    std::fs::write(&index, crate::docs::index_html(&xml, &platforms)?)
-        .map_err(|e| format!("{}: {e}", index.display()))?;
+    let page = crate::docs::index_html(&xml, standard.sentence(), &platforms)?;
+    std::fs::write(&index, page).map_err(|e| format!("{}: {e}", index.display()))?;
     let icon = target.join("model.png");
     crate::docs::model_png(&icon)?;
-    write_zip(
-        &partial,
+    write_archive(
+        &fmu,
         &Archive {
-            description,
+            description: &standard.description(out_dir),
             binaries,
             resources: &resources,
             index: &index,
             icon: &icon,
         },
-    )?;
-    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    )
+}
+
+/// Writes the archive beside `fmu` and moves it there when complete, so that `fmu` is never
+/// a partial zip.
+fn write_archive(fmu: &Path, archive: &Archive) -> Result<PathBuf> {
+    let partial = fmu.with_extension("fmu.partial");
+    write_zip(&partial, archive)?;
+    std::fs::rename(&partial, fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     eprintln!("xtask: packaged {}", fmu.display());
-    Ok(fmu)
+    Ok(fmu.to_path_buf())
 }
 
 /// How the archive's page names the platform of `binaries/<folder>/<library>`: the folder, and
@@ -346,7 +420,7 @@ fn exported_symbols(library: &Path) -> Result<Vec<String>> {
 
 /// binaries/win64: the same crate for x86_64-pc-windows-gnu with cargo-zigbuild; returns the
 /// DLL's path. zig's linker does not take rustc's export list for this target, so the DLL gets
-/// a module-definition file naming what the Linux library exports, the 34 fmi2 functions. It
+/// a module-definition file naming what the Linux library exports, the fmi2 and fmi3 functions. It
 /// builds in a target folder of its own (`windows/` in cargo's), so that it can run beside the
 /// other builds: on a fresh machine zig first compiles the MinGW C runtime, on one core.
 pub fn build_windows(linux_library: &Path) -> Result<PathBuf> {

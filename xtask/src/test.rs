@@ -184,12 +184,13 @@ impl Run {
     ) -> Option<PathBuf> {
         let (windows, aarch64) = windows_and_aarch64?;
         self.phase(
-            "package the FMU (three platforms) and its aarch64 copy",
+            "package the FMU (three platforms), its aarch64 copy and the FMI 3.0 unit",
             || {
                 let fmu = fmu::pack_distributable(linux, &windows, &aarch64)?;
                 let tested = linux_only.ok_or("no Linux-only archive to compare with")?;
                 fmu::same_entries(&tested, &fmu)?;
                 fmu::pack_aarch64(linux, &aarch64)?;
+                fmu::pack_fmi3_distributable(linux, &windows, &aarch64)?;
                 Ok(fmu)
             },
         )
