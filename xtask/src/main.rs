@@ -17,9 +17,11 @@ const USAGE: &str = "\
 usage: cargo xtask <task>
 
 tasks:
-  fmu              build target/fmu/BrakeContact.fmu (release; linux64 and aarch64-linux for
-                   glibc 2.17, win64) and BrakeContact-aarch64-linux.fmu (the ARM64 library
-                   in linux64, for the FMI 2 importers that look there on ARM64)
+  fmu              build, in target/fmu/, BrakeContact.fmu (FMI 2.0, release; linux64 and
+                   aarch64-linux for glibc 2.17, win64), BrakeContact-aarch64-linux.fmu (FMI
+                   2.0, the ARM64 library in linux64, for the FMI 2 importers that look there on
+                   ARM64) and BrakeContact-fmi3.fmu (FMI 3.0: x86_64-linux, x86_64-windows,
+                   aarch64-linux; the same libraries)
   demo [--quick]   build this machine's library into target/fmu/BrakeContact-<platform>.fmu,
                    set up .venv with the demo's packages, run the ABS demo into out/
   test [--all]     every test, in timed phases, with a summary; a test whose system tool is
