@@ -3,7 +3,8 @@
 //! Safe, deterministic and free of FMI: a tire ([`geometry`]), a pressure distribution
 //! ([`pressure`]), how the tread moves through the contact ([`kinematics`]), a road
 //! ([`friction`]), the tread elements ([`tread`]), the wheel ([`wheel`]), the steady march
-//! ([`steady`]) and the time-stepping model that ties them together ([`model`]).
+//! ([`steady`]), the constants and inputs ([`params`]) and the time-stepping model that ties
+//! them together ([`model`]).
 #![forbid(unsafe_code)]
 
 pub mod error;
@@ -12,6 +13,7 @@ pub mod geometry;
 pub mod kinematics;
 pub mod math;
 pub mod model;
+pub mod params;
 pub mod pressure;
 pub mod steady;
 pub mod tread;
@@ -22,9 +24,10 @@ pub use friction::{FrictionLaw, FrictionParams};
 pub use geometry::{Contact, EffectiveRadius, RollingRadiusLaw, TireParams};
 pub use kinematics::Kinematics;
 pub use model::{
-    free_rolling_spin, ContactModel, ContactReport, Excursion, Inputs, LowSpeedDamping,
-    ModelParams, ProfilePoint, SpinExcursion, SpinRange, Start, StepReport, Stepping,
+    free_rolling_spin, ContactModel, ContactReport, Excursion, ProfilePoint, SpinExcursion,
+    SpinRange, Start, StepReport,
 };
+pub use params::{Inputs, LowSpeedDamping, ModelParams, Stepping};
 pub use pressure::PressureShape;
 pub use steady::{SteadySolution, SteadyTotals};
 pub use wheel::{WheelMode, WheelParams};

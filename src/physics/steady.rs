@@ -7,7 +7,7 @@
 use super::error::ContactError;
 use super::geometry::Contact;
 use super::kinematics::{xi_rate, BaseSpeed};
-use super::model::{Inputs, ModelParams};
+use super::params::{Inputs, ModelParams};
 use super::tread::{Interval, Slip, TreadElement, TreadLaw};
 
 /// Totals over the contact, ISO 8855 signs.
@@ -82,12 +82,7 @@ pub fn solve_into(
 ) -> Result<(), ContactError> {
     let params = &params.on_road(inputs);
     params.validate()?;
-    let contact = Contact::new(
-        &params.tire,
-        params.pressure,
-        inputs.load_n,
-        inputs.inflation_pa,
-    )?;
+    let contact = params.contact(inputs)?;
     let omega = inputs.wheel_speed_rad_per_s;
     let direction = inputs.travel_direction();
     let march = March {
