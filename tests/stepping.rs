@@ -10,30 +10,55 @@ use brake_contact::physics::*;
 mod grid;
 use grid::*;
 
-/// The grid's model with the given stepping.
-fn stepped(
-    kinematics: Kinematics,
-    law: FrictionLaw,
-    scale: f64,
+/// The grid's parameters with a stepping: the unit's, or a reference (the `reference-steppers`
+/// feature).
+#[derive(Debug, Clone, Copy)]
+struct Stepped {
+    params: ModelParams,
     stepping: Stepping,
-) -> ModelParams {
-    ModelParams {
+}
+
+impl Stepped {
+    /// The model from the steady state of `first`.
+    fn model(&self, first: &Inputs) -> ContactModel {
+        ContactModel::new(self.params, first, Start::Steady)
+            .unwrap()
+            .with_stepping(self.stepping)
+    }
+}
+
+impl std::ops::Deref for Stepped {
+    type Target = ModelParams;
+    fn deref(&self) -> &ModelParams {
+        &self.params
+    }
+}
+
+impl std::ops::DerefMut for Stepped {
+    fn deref_mut(&mut self) -> &mut ModelParams {
+        &mut self.params
+    }
+}
+
+/// The grid's model with the given stepping.
+fn stepped(kinematics: Kinematics, law: FrictionLaw, scale: f64, stepping: Stepping) -> Stepped {
+    Stepped {
+        params: params(kinematics, law, scale, model::DEFAULT_ELEMENT_COUNT),
         stepping,
-        ..params(kinematics, law, scale, model::DEFAULT_ELEMENT_COUNT)
     }
 }
 
 /// Largest |Fx_periodic − Fx_reference| / (μmax·Fz) over three transits (at least three steps)
 /// of steps `h`, both from `first` for one transit and then `then` held.
 fn worst_difference(
-    fast: &ModelParams,
-    reference: &ModelParams,
+    fast: &Stepped,
+    reference: &Stepped,
     first: &Inputs,
     then: &Inputs,
     h: f64,
 ) -> f64 {
-    let mut a = ContactModel::new(*fast, first, Start::Steady).unwrap();
-    let mut b = ContactModel::new(*reference, first, Start::Steady).unwrap();
+    let mut a = fast.model(first);
+    let mut b = reference.model(first);
     let transit = a.contact().half_length_m * 2.0 / first.speed_m_per_s.abs();
     let steps = ((3.0 * transit / h).ceil() as usize).max(3);
     let mu_fz = fast.friction.max_coefficient() * first.load_n;
@@ -123,8 +148,8 @@ fn after_slip_steps_over_the_envelope_the_periodic_shortcut_takes_over_where_the
 /// that balances it, the brake (or drive) torque steps by 5 % of μ·Fz·h, and the wheel runs three
 /// transits (at least 20 ms) of communication steps `h`, each taken in `substeps` advances. Fx
 /// at every communication point.
-fn after_a_torque_step(p: &ModelParams, first: &Inputs, h: f64, substeps: usize) -> Vec<f64> {
-    let mut m = ContactModel::new(*p, first, Start::Steady).unwrap();
+fn after_a_torque_step(p: &Stepped, first: &Inputs, h: f64, substeps: usize) -> Vec<f64> {
+    let mut m = p.model(first);
     let h_r = m.contact().loaded_radius_m;
     let balance = -m.longitudinal_force_n() * h_r;
     let step_nm = 0.05 * p.friction.road_scale * first.load_n * h_r;
@@ -167,7 +192,7 @@ fn largest(a: &[f64], b: &[f64], mu_fz: f64) -> f64 {
 /// of what it gives and where.
 fn over_the_grid_after_torque_steps(
     speeds: &[f64],
-    mut each: impl FnMut(&ModelParams, &Inputs, f64) -> f64,
+    mut each: impl FnMut(&Stepped, &Inputs, f64) -> f64,
 ) -> (f64, String, usize) {
     let (mut worst, mut worst_at, mut points) = (0.0f64, String::new(), 0);
     for kinematics in KINEMATICS {
@@ -206,7 +231,7 @@ fn an_integrated_wheels_travels_follow_the_slot_by_slot_tread_over_the_envelope(
         let mut differing = 0;
         let (worst, worst_at, points) =
             over_the_grid_after_torque_steps(&SPEEDS_M_PER_S, |fast, first, mu_fz| {
-                let reference = ModelParams {
+                let reference = Stepped {
                     stepping: Stepping::SlotLimitedTread,
                     ..*fast
                 };
@@ -240,7 +265,7 @@ fn an_integrated_wheel_at_1_ms_is_as_close_to_fine_steps_with_travels_as_slot_by
     let (mut worst_fast, mut worst_slots) = (0.0f64, 0.0f64);
     let (worst, worst_at, points) =
         over_the_grid_after_torque_steps(&[10.0, 40.0], |fast, first, mu_fz| {
-            let slots = ModelParams {
+            let slots = Stepped {
                 stepping: Stepping::SlotLimited,
                 ..*fast
             };
@@ -292,8 +317,8 @@ fn advance_in_pieces(m: &mut ContactModel, h: f64, pieces: usize, start: &Inputs
 /// point); on an integrated one, the torque that holds `first` rises by up to 5 % of μ·Fz·h and
 /// falls back. Over three transits (at least 20 steps), each step of `h` taken as `pieces` ramps
 /// of h/pieces along the step's own linear ramp; Fx at every communication point.
-fn under_ramps(p: &ModelParams, first: &Inputs, h: f64, pieces: usize) -> Vec<f64> {
-    let mut m = ContactModel::new(*p, first, Start::Steady).unwrap();
+fn under_ramps(p: &Stepped, first: &Inputs, h: f64, pieces: usize) -> Vec<f64> {
+    let mut m = p.model(first);
     let (re, h_r) = (
         m.contact().free_rolling_radius_m,
         m.contact().loaded_radius_m,
@@ -384,9 +409,9 @@ fn ramped_inputs_follow_the_ramp_taken_in_fine_pieces() {
 /// `v`, the brake torque ramps over 10 steps to one that locks the wheel, holds for 30 and ramps
 /// back to zero over 10; Fx and the spin at every communication point over 60 steps, each step taken as
 /// `pieces` ramps.
-fn braked_into_lock(p: &ModelParams, v: f64, h: f64, pieces: usize) -> Vec<(f64, f64)> {
+fn braked_into_lock(p: &Stepped, v: f64, h: f64, pieces: usize) -> Vec<(f64, f64)> {
     let first = at_slip(p, 3000.0, 2e5, v, 0.0);
-    let mut m = ContactModel::new(*p, &first, Start::Steady).unwrap();
+    let mut m = p.model(&first);
     // Enough to stop the wheel before the ramp up ends.
     let lock = p.friction.max_coefficient() * first.load_n * m.contact().loaded_radius_m;
     let peak = lock + p.wheel.inertia_kg_m2 * first.wheel_speed_rad_per_s / 0.003;

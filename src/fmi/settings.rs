@@ -6,7 +6,7 @@ use super::description::{
 };
 use crate::physics::{
     FrictionLaw, FrictionParams, Inputs, Kinematics, LowSpeedDamping, ModelParams, PressureShape,
-    RollingRadiusLaw, Stepping, TireParams, WheelMode, WheelParams,
+    RollingRadiusLaw, TireParams, WheelMode, WheelParams,
 };
 
 /// Everything a master can set, in SI units.
@@ -285,7 +285,6 @@ impl Settings {
                 inertia_kg_m2: self.wheel_inertia_kg_m2,
             },
             damping: self.damping,
-            stepping: Stepping::default(),
         }
     }
 }

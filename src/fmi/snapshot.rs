@@ -19,9 +19,9 @@ use super::state::MachineState;
 use crate::physics::{ContactModel, Inputs};
 
 pub const MAGIC: &[u8; 4] = b"BCST";
-/// 4: FrictionParams carries friction.pressureSensitivity, TireParams the rolling radius law
-/// (tire.rollingRadius) and its coefficients; states of version 3 are refused.
-pub const FORMAT_VERSION: u32 = 4;
+/// 5: ModelParams carries no stepping (the unit has one); states of version 4 and before are
+/// refused.
+pub const FORMAT_VERSION: u32 = 5;
 const HEADER_LEN: usize = 4 + 4 + 38 + 8;
 
 /// Everything that makes an instance continue the way it would have: the state machine,
@@ -205,18 +205,23 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
 mod tests {
     use super::*;
 
-    /// A state of the format before friction.pressureSensitivity (version 3) is refused, and
-    /// the reason names both versions.
+    /// A state of the formats before (version 4: ModelParams with a stepping; 3: before
+    /// friction.pressureSensitivity) is refused, and the reason names both versions.
     #[test]
     fn older_formats_are_refused_with_the_reason() {
-        let mut bytes = serialize(&Snapshot::at_start());
-        assert!(deserialize(&bytes).is_ok());
-        bytes[4..8].copy_from_slice(&3u32.to_le_bytes());
-        let n = bytes.len();
-        let crc = crc32fast::hash(&bytes[..n - 4]);
-        bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
-        let e = deserialize(&bytes).unwrap_err();
-        assert_eq!(e, "state format version 3; this FMU reads version 4");
+        for old in [3u32, 4] {
+            let mut bytes = serialize(&Snapshot::at_start());
+            assert!(deserialize(&bytes).is_ok());
+            bytes[4..8].copy_from_slice(&old.to_le_bytes());
+            let n = bytes.len();
+            let crc = crc32fast::hash(&bytes[..n - 4]);
+            bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
+            let e = deserialize(&bytes).unwrap_err();
+            assert_eq!(
+                e,
+                format!("state format version {old}; this FMU reads version 5")
+            );
+        }
     }
 
     /// The rolling radius law and its coefficients travel in a state of this version.

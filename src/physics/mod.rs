@@ -25,9 +25,9 @@ pub use geometry::{Contact, EffectiveRadius, RollingRadiusLaw, TireParams};
 pub use kinematics::Kinematics;
 pub use model::{
     free_rolling_spin, ContactModel, ContactReport, Excursion, ProfilePoint, SpinExcursion,
-    SpinRange, Start, StepReport,
+    SpinRange, Start, StepReport, Stepping,
 };
-pub use params::{Inputs, LowSpeedDamping, ModelParams, Stepping};
+pub use params::{Inputs, LowSpeedDamping, ModelParams};
 pub use pressure::PressureShape;
 pub use steady::{SteadySolution, SteadyTotals};
 pub use wheel::{WheelMode, WheelParams};

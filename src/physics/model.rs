@@ -5,17 +5,43 @@ use super::friction::FrictionParams;
 use super::geometry::Contact;
 use super::kinematics::xi_rate;
 use super::params::non_negative;
-use super::params::{Inputs, ModelParams, Stepping};
+use super::params::{Inputs, ModelParams};
 pub use super::params::{DEFAULT_ELEMENT_COUNT, DEFAULT_PRESSURE_LIMIT_PA};
 use super::tread::{
     Sweep, Travel, TreadElement, TreadLaw, TreadState, TreadSummary, SHORTEST_MOVE_S,
 };
 use super::wheel::{self, WheelMode};
 
+/// How [`ContactModel::advance_ramp`] moves the tread. The unit steps with `MultiSlot` only; the
+/// others are references the tests compare it with, built with the `reference-steppers`
+/// feature (a model takes one with [`ContactModel::with_stepping`]) and never saved in a state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Stepping {
+    /// Elements cross several slots per update, so that a step's cost does not grow with the
+    /// speed. A prescribed wheel: once every element has entered under the held inputs, the
+    /// tread repeats itself slot after slot, and a step takes the steady march (cached) moved on
+    /// to its end phase. An integrated wheel under held inputs: travels of up to
+    /// [`MAX_TRAVEL_S`], the wheel's trapezoid implicit in the sticking tread's stiffness and the
+    /// tread moved at the mean spin it predicts ([`TreadState::travel`]). Slot by slot under the
+    /// low-speed damping, within ramps, near lock, and on a prescribed wheel until the inputs
+    /// were held for a transit.
+    #[default]
+    MultiSlot,
+    /// Slot by slot always, the wheel explicit per substep, the periodic shortcut only within one
+    /// advance: the reference for `MultiSlot` as a whole.
+    #[cfg(feature = "reference-steppers")]
+    SlotLimited,
+    /// `MultiSlot`'s travels of an integrated wheel with the tread moved slot by slot in them:
+    /// the reference for the travel's tread alone, the wheel's scheme being the same.
+    #[cfg(feature = "reference-steppers")]
+    SlotLimitedTread,
+}
+
 /// How a travel moves the tread: see [`Stepping`].
 #[derive(Debug, Clone, Copy)]
 enum TravelTread {
     InOneUpdate,
+    #[cfg(feature = "reference-steppers")]
     SlotBySlot,
 }
 
@@ -25,7 +51,9 @@ impl Stepping {
     fn travel_tread(self) -> Option<TravelTread> {
         match self {
             Stepping::MultiSlot => Some(TravelTread::InOneUpdate),
+            #[cfg(feature = "reference-steppers")]
             Stepping::SlotLimited => None,
+            #[cfg(feature = "reference-steppers")]
             Stepping::SlotLimitedTread => Some(TravelTread::SlotBySlot),
         }
     }
@@ -356,6 +384,8 @@ pub struct ContactModel {
     /// Slots the tread crossed under `inputs` with a prescribed wheel: past N + 1, every element
     /// entered under them (see [`Stepping::MultiSlot`]).
     held_slots: f64,
+    /// The unit's stepping, or a test's reference.
+    stepping: Stepping,
 }
 
 impl Clone for ContactModel {
@@ -368,6 +398,7 @@ impl Clone for ContactModel {
             inputs: self.inputs,
             contact: self.contact,
             held_slots: self.held_slots,
+            stepping: self.stepping,
         }
     }
 
@@ -380,6 +411,7 @@ impl Clone for ContactModel {
         self.inputs = source.inputs;
         self.contact = source.contact;
         self.held_slots = source.held_slots;
+        self.stepping = source.stepping;
     }
 }
 
@@ -449,6 +481,7 @@ impl ContactModel {
             inputs: state.inputs,
             contact,
             held_slots: state.held_slots,
+            stepping: Stepping::MultiSlot,
         })
     }
 
@@ -466,6 +499,7 @@ impl ContactModel {
             inputs: *initial,
             contact,
             held_slots: 0.0,
+            stepping: Stepping::MultiSlot,
         };
         model
             .tread
@@ -474,6 +508,12 @@ impl ContactModel {
             model.settle();
         }
         Ok(model)
+    }
+
+    /// This model stepped by a reference scheme the tests compare the unit's with.
+    #[cfg(feature = "reference-steppers")]
+    pub fn with_stepping(self, stepping: Stepping) -> ContactModel {
+        ContactModel { stepping, ..self }
     }
 
     pub fn params(&self) -> &ModelParams {
@@ -542,6 +582,7 @@ impl ContactModel {
         start.validate()?;
         end.validate()?;
         let p = self.params;
+        let stepping = self.stepping;
         let schedule = Schedule::new(&p, dt, start, end)?;
         let contact_end = schedule.contact_at_end(&p)?;
         let mut report = StepReport::default();
@@ -577,7 +618,7 @@ impl ContactModel {
             // An integrated wheel travels (see `travel`) where its tread may: not under the
             // low-speed damping, whose rate depends on where the substeps cut the slots.
             let travels = |speed_m_per_s: f64| {
-                p.stepping.travel_tread().filter(|_| {
+                stepping.travel_tread().filter(|_| {
                     p.wheel.mode == WheelMode::Integrated && p.damping.at(speed_m_per_s) == 0.0
                 })
             };
@@ -629,7 +670,7 @@ impl ContactModel {
                     slots_per_s,
                 );
             } else if periodic
-                && p.stepping == Stepping::MultiSlot
+                && stepping == Stepping::MultiSlot
                 && held_slots > (self.tread.len() + 1) as f64
                 && slots_per_s > 0.0
                 && p.damping.at(inputs.speed_m_per_s) == 0.0
@@ -788,6 +829,7 @@ impl ContactModel {
         let kinematics = self.params.kinematics;
         let end = match tread {
             TravelTread::InOneUpdate => self.tread.travel(contact, kinematics, law, travel),
+            #[cfg(feature = "reference-steppers")]
             TravelTread::SlotBySlot => self
                 .tread
                 .travel_slot_by_slot(contact, kinematics, law, travel),

@@ -22,28 +22,6 @@ pub struct ModelParams {
     pub friction: FrictionParams,
     pub wheel: WheelParams,
     pub damping: LowSpeedDamping,
-    pub stepping: Stepping,
-}
-
-/// How [`super::model::ContactModel::advance_ramp`] moves the tread under held inputs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-pub enum Stepping {
-    /// Elements cross several slots per update, so that a step's cost does not grow with the
-    /// speed. A prescribed wheel: once every element has entered under the held inputs, the
-    /// tread repeats itself slot after slot, and a step takes the steady march (cached) moved on
-    /// to its end phase. An integrated wheel under held inputs: travels of up to
-    /// [`super::model::MAX_TRAVEL_S`], the wheel's trapezoid implicit in the sticking tread's stiffness and the
-    /// tread moved at the mean spin it predicts ([`super::tread::TreadState::travel`]). Slot by slot under the
-    /// low-speed damping, within ramps, near lock, and on a prescribed wheel until the inputs
-    /// were held for a transit.
-    #[default]
-    MultiSlot,
-    /// Slot by slot always, the wheel explicit per substep, the periodic shortcut only within one
-    /// advance: the scheme before, kept as the reference the tests compare `MultiSlot` with.
-    SlotLimited,
-    /// `MultiSlot`'s travels of an integrated wheel with the tread moved slot by slot in them:
-    /// the reference for the travel's tread alone, the wheel's scheme being the same.
-    SlotLimitedTread,
 }
 
 /// A damping of the tread's deformation rate at a fixed place in the contact, faded out above
@@ -98,7 +76,6 @@ impl Default for ModelParams {
             friction: FrictionParams::default(),
             wheel: WheelParams::default(),
             damping: LowSpeedDamping::default(),
-            stepping: Stepping::default(),
         }
     }
 }

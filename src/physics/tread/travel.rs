@@ -313,6 +313,7 @@ impl TreadState {
 
     /// The travel in sweeps of a slot at most, as the slot-limited stepping moves the tread: the
     /// reference [`TreadState::travel`] is tested against.
+    #[cfg(any(test, feature = "reference-steppers"))]
     pub fn travel_slot_by_slot(
         &mut self,
         contact: &Contact,
