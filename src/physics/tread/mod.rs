@@ -876,6 +876,14 @@ impl TreadState {
         self.phase = phase_end;
     }
 
+    /// Where a move of `dt` at `slots_per_s` (≥ 0) takes the phase: (the whole slots it crosses,
+    /// the phase it ends at).
+    pub fn phase_after(&self, dt: f64, slots_per_s: f64) -> (f64, f64) {
+        let reached = self.phase + dt * slots_per_s;
+        let whole = reached.floor();
+        (whole, reached - whole)
+    }
+
     /// A slot-by-slot substep of `longest` at most: to the next slot boundary (phase 1) if it
     /// comes first, else `longest` on; (its length, the phase it ends at). `slots_per_s` ≥ 0.
     pub fn slot_substep(&self, longest: f64, slots_per_s: f64) -> (f64, f64) {

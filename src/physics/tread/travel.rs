@@ -86,16 +86,14 @@ impl TreadState {
     ) -> TreadSummary {
         let rate = travel.slots_per_s;
         let phase_start = self.phase;
-        let reached = phase_start + travel.dt * rate;
+        let (whole, phase_end) = self.phase_after(travel.dt, rate);
         let speed = travel.speed_m_per_s;
-        if reached < 1.0 {
+        if whole < 1.0 {
             // Within the slot: one sweep is the move.
-            return self.sweep(contact, kinematics, law, travel.sweep(travel.dt, reached));
+            return self.sweep(contact, kinematics, law, travel.sweep(travel.dt, phase_end));
         }
         self.refresh_nodes(contact, kinematics, law);
         let n = self.elements.len();
-        let whole = reached.floor();
-        let phase_end = reached - whole;
         // More entries than elements: the whole tread is new. Otherwise old element j ends as
         // element j + entered, along pieces 0..=last: the rest of its slot, whole slots between
         // nodes, and a part slot.
