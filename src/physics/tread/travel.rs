@@ -6,7 +6,8 @@ use super::{
     Interval, Slip, Sweep, TreadElement, TreadLaw, TreadState, TreadSummary, SHORTEST_MOVE_S,
 };
 use crate::physics::geometry::Contact;
-use crate::physics::kinematics::Kinematics;
+use crate::physics::kinematics::{BaseSpeed, Kinematics};
+use crate::physics::pressure::PressureProfile;
 
 /// A move of the whole tread over any number of slots under held conditions: see
 /// [`TreadState::travel`].
@@ -66,15 +67,18 @@ impl TreadState {
     /// Moves the tread `travel.dt` on under held conditions as the slot-by-slot sweeps would at a
     /// held spin, at a cost that does not grow with the slots crossed.
     ///
+    /// - The node work ([`TreadState::fill_node_work`]): what each node of the contact gives
+    ///   every element that passes it, taken once.
     /// - Elements that entered on the way all followed one path from the leading edge, a slot a
     ///   sweep: one element is marched along it, and each takes its state at its entry's node,
-    ///   moved on by the last part slot.
-    /// - An old element that sticks moves exactly, node by node at the cost of an addition and
-    ///   the stick limit's test there (the sweeps' own arithmetic); from a breakaway it steps.
-    /// - One that slides forgets where its sliding speed started within a few relaxation times
-    ///   β·p/Kx of Eq. 19: it takes its path's last SLIDE_MEMORY_RELAXATIONS of them slot by slot
-    ///   and what comes before in one update, where V − V1 keeps one sign over the contact and it
-    ///   keeps sliding at every node on the way (elsewhere it may stick again: slot by slot).
+    ///   moved on by the last part slot ([`Course::march_entered`]).
+    /// - An old element moves along its [`Piece`]s. While it sticks it moves exactly, node by
+    ///   node at the cost of an addition and the stick limit's test there (the sweeps' own
+    ///   arithmetic), and from a breakaway it steps ([`Path::stuck_run`]). One that slides
+    ///   forgets where its sliding speed started within a few relaxation times β·p/Kx of Eq. 19:
+    ///   it takes its path's last SLIDE_MEMORY_RELAXATIONS of them slot by slot and what comes
+    ///   before in one update, where V − V1 keeps one sign over the contact and it keeps sliding
+    ///   at every node on the way; elsewhere it may stick again: slot by slot ([`Path::slide`]).
     ///
     /// Returns the summary of where the elements end.
     pub fn travel(
@@ -87,7 +91,6 @@ impl TreadState {
         let rate = travel.slots_per_s;
         let phase_start = self.phase;
         let (whole, phase_end) = self.phase_after(travel.dt, rate);
-        let speed = travel.speed_m_per_s;
         if whole < 1.0 {
             // Within the slot: one sweep is the move.
             return self.sweep(contact, kinematics, law, travel.sweep(travel.dt, phase_end));
@@ -95,29 +98,62 @@ impl TreadState {
         self.refresh_nodes(contact, kinematics, law);
         let n = self.elements.len();
         // More entries than elements: the whole tread is new. Otherwise old element j ends as
-        // element j + entered, along pieces 0..=last: the rest of its slot, whole slots between
-        // nodes, and a part slot.
+        // element j + entered, along pieces 0..=entered.
         let entered = if whole >= n as f64 { n } else { whole as usize };
-        let last = entered;
         // Old element j is element j + entered from here on (the slot rule), still where it was.
         self.take_slots(entered, phase_end);
+        let speed = travel.speed_m_per_s;
         let base_speed = kinematics.base_speed_law(contact, travel.omega_rad_per_s);
-        let slot = Interval::new(1.0 / rate);
-        let first_part = Interval::new((1.0 - phase_start) / rate);
-        let last_part = Interval::new(phase_end / rate);
-        let pressure = &contact.pressure;
-        let one_sign =
-            (speed - base_speed.at(0.0)) * (speed - base_speed.at(contact.half_length_m)) > 0.0;
         let slip_direction = if speed > base_speed.at(0.0) {
             1.0
         } else {
             -1.0
         };
+        let slot = Interval::new(1.0 / rate);
+        self.fill_node_work(contact, law, speed, &base_speed, slip_direction, slot);
+        let course = Course {
+            nodes: &self.nodes_m,
+            work: &self.node_work,
+            law,
+            pressure: &contact.pressure,
+            base_speed,
+            speed,
+            slot,
+            first_part: Interval::new((1.0 - phase_start) / rate),
+            last_part: Interval::new(phase_end / rate),
+            phase_start,
+            phase_end,
+            last: entered,
+            one_sign: (speed - base_speed.at(0.0)) * (speed - base_speed.at(contact.half_length_m))
+                > 0.0,
+            slip_direction,
+        };
+        course.march_entered(&mut self.elements[..entered]);
+        for (j, element) in self.elements[entered..].iter_mut().enumerate() {
+            Path::new(&course, j).take(element);
+        }
+        let summary = self.fresh_summary(law.stiffness_n_per_m3);
+        self.summary = Some(summary);
+        summary
+    }
+
+    /// The node work of a travel at `speed` over `base_speed` in slots of `slot`, sliding tips
+    /// dragged in `slip_direction`: what each node gives every element that passes it.
+    fn fill_node_work(
+        &mut self,
+        contact: &Contact,
+        law: &TreadLaw,
+        speed: f64,
+        base_speed: &BaseSpeed,
+        slip_direction: f64,
+        slot: Interval,
+    ) {
+        let n = self.elements.len();
+        let nodes = &self.nodes_m;
         // β·p/Kx per Pa: Eq. 19's relaxation time at the law's largest β.
         let relaxation_s_per_pa = law.friction.decay_slope_s_per_m(0.0) * law.compliance_m3_per_n;
-        let nodes = &self.nodes_m;
         for (k, work) in self.node_work.iter_mut().enumerate() {
-            let pressure_pa = pressure.at(nodes[k]);
+            let pressure_pa = contact.pressure.at(nodes[k]);
             let slip_m_per_s = speed - base_speed.at(nodes[k]);
             *work = NodeWork {
                 pressure_pa,
@@ -148,165 +184,6 @@ impl TreadState {
             }
             self.node_work[k].slides_until = until;
         }
-        let work = &self.node_work[..];
-        let part_step =
-            |element: &mut TreadElement, x_start: f64, x_end: f64, interval: Interval| {
-                if interval.dt >= SHORTEST_MOVE_S {
-                    let slip = Slip::along(speed, speed * interval.dt, &base_speed, x_start, x_end);
-                    element.step(slip, interval, pressure.at(x_end), law);
-                }
-            };
-        // Node k to node k + 1, with the sweeps' arithmetic.
-        let full_slot = |element: &mut TreadElement, k: usize| {
-            let slip = Slip {
-                travel_m: work[k + 1].slot_travel_m,
-                start_m_per_s: work[k].slip_m_per_s,
-                end_m_per_s: work[k + 1].slip_m_per_s,
-            };
-            element.step(slip, slot, work[k + 1].pressure_pa, law);
-        };
-        // Entered elements: element i entered i + θ_end slots before the end.
-        let mut marched = TreadElement::default();
-        for i in 0..entered {
-            let mut element = marched;
-            part_step(
-                &mut element,
-                nodes[i],
-                Self::position(nodes, i, phase_end),
-                last_part,
-            );
-            element.damping_stress_pa = 0.0;
-            self.elements[i] = element;
-            if i + 1 < entered {
-                full_slot(&mut marched, i);
-            }
-        }
-        for j in 0..n - entered {
-            let x_start = Self::position(nodes, j, phase_start);
-            let x_end = Self::position(nodes, j + last, phase_end);
-            let piece_step = |element: &mut TreadElement, k: usize| {
-                if k == 0 {
-                    part_step(element, x_start, nodes[j + 1], first_part);
-                } else if k < last {
-                    full_slot(element, j + k);
-                } else {
-                    part_step(element, nodes[j + last], x_end, last_part);
-                }
-            };
-            // A stuck tip's travel over piece k, and its stick limit where the piece ends.
-            let stuck_move = |k: usize| -> (f64, f64) {
-                if k == 0 {
-                    let travel = speed * first_part.dt - (x_start - nodes[j + 1]);
-                    (travel, work[j + 1].pressure_pa)
-                } else if k < last {
-                    (work[j + k + 1].slot_travel_m, work[j + k + 1].pressure_pa)
-                } else {
-                    let travel = speed * last_part.dt - (nodes[j + last] - x_end);
-                    (travel, pressure.at(x_end))
-                }
-            };
-            // Pieces from..=last hold the path's last SLIDE_MEMORY_RELAXATIONS relaxation times
-            // (each piece's relaxation taken at its start's pressure, the higher in the rear).
-            // Taken once the tip slides (most stuck ones never do).
-            let mut remembered: Option<usize> = None;
-            let mut remembered_from = || {
-                *remembered.get_or_insert_with(|| {
-                    let mut relaxations = phase_end * work[j + last].slot_relaxations;
-                    let mut k = last;
-                    while k > 1 && relaxations < SLIDE_MEMORY_RELAXATIONS {
-                        k -= 1;
-                        relaxations += work[j + k].slot_relaxations;
-                    }
-                    k
-                })
-            };
-            let mut element = self.elements[j + entered];
-            let mut m = 0;
-            while m <= last {
-                if element.is_sliding() {
-                    let remembered_from = remembered_from();
-                    // Whether it slides at every node from piece m to piece `remembered_from`:
-                    // the bound there (its sliding speed taken as the drag) stays under its
-                    // deformation plus the ground's travel.
-                    let skips = one_sign
-                        && remembered_from > m + 1
-                        && element.slide_direction == slip_direction
-                        && {
-                            // Over piece m from its own deformation, then node by node.
-                            let travel = if m == 0 {
-                                stuck_move(0).0
-                            } else {
-                                work[j + m + 1].slot_travel_m
-                            };
-                            let drag = slip_direction * travel;
-                            drag > 0.0
-                                && element.deformation_m.abs() + drag
-                                    > work[j + m + 1].slide_bound_m
-                                && work[j + m + 1].slides_until >= j + remembered_from
-                        };
-                    if skips {
-                        let (from, dt) = if m == 0 {
-                            let whole_slots = (remembered_from - 1) as f64 * slot.dt;
-                            (x_start, first_part.dt + whole_slots)
-                        } else {
-                            (nodes[j + m], (remembered_from - m) as f64 * slot.dt)
-                        };
-                        let to = nodes[j + remembered_from];
-                        part_step(&mut element, from, to, Interval::new(dt));
-                        m = remembered_from;
-                    } else {
-                        piece_step(&mut element, m);
-                        m += 1;
-                    }
-                    continue;
-                }
-                // Stuck: exact while the trial stays within the static limit at each node.
-                let mut trial = element.deformation_m;
-                let mut breaks = None;
-                let mut k = m;
-                let part = |k: usize, trial: &mut f64| {
-                    let (travel, pressure_pa) = stuck_move(k);
-                    let next = *trial + travel;
-                    let beyond = next.abs() > law.stick_limit_m_per_pa * pressure_pa;
-                    if !beyond {
-                        *trial = next;
-                    }
-                    beyond
-                };
-                if k == 0 {
-                    if part(0, &mut trial) {
-                        breaks = Some(0);
-                    }
-                    k = 1;
-                }
-                while breaks.is_none() && k < last {
-                    let node = &work[j + k + 1];
-                    let next = trial + node.slot_travel_m;
-                    if next.abs() > node.stick_limit_m {
-                        breaks = Some(k);
-                    } else {
-                        trial = next;
-                        k += 1;
-                    }
-                }
-                if breaks.is_none() && part(last, &mut trial) {
-                    breaks = Some(last);
-                }
-                element.deformation_m = trial;
-                match breaks {
-                    None => m = last + 1,
-                    Some(k) => {
-                        piece_step(&mut element, k);
-                        m = k + 1;
-                    }
-                }
-            }
-            element.damping_stress_pa = 0.0;
-            self.elements[j + entered] = element;
-        }
-        let summary = self.fresh_summary(law.stiffness_n_per_m3);
-        self.summary = Some(summary);
-        summary
     }
 
     /// The travel in sweeps of a slot at most, as the slot-limited stepping moves the tread: the
@@ -327,6 +204,246 @@ impl TreadState {
             elapsed += dt;
         }
         summary
+    }
+}
+
+/// What every element's path in one travel shares: the nodes and their work, the law, and the
+/// travel's speeds, slots and phases.
+struct Course<'a> {
+    nodes: &'a [f64],
+    work: &'a [NodeWork],
+    law: &'a TreadLaw<'a>,
+    pressure: &'a PressureProfile,
+    base_speed: BaseSpeed,
+    /// Travel-frame wheel-centre speed V [m/s].
+    speed: f64,
+    /// A whole slot, the rest of the slot the travel starts in, and the part it ends in.
+    slot: Interval,
+    first_part: Interval,
+    last_part: Interval,
+    phase_start: f64,
+    phase_end: f64,
+    /// The slots entered: an old element's last piece.
+    last: usize,
+    /// V − V1 keeps one sign over the contact.
+    one_sign: bool,
+    /// The sign of V − V1 at the leading edge, which drags a sliding tip on.
+    slip_direction: f64,
+}
+
+impl Course<'_> {
+    /// A step over part of a slot from `x_start` to `x_end` (none when shorter than a move).
+    #[inline(always)]
+    fn part_step(&self, element: &mut TreadElement, x_start: f64, x_end: f64, interval: Interval) {
+        if interval.dt >= SHORTEST_MOVE_S {
+            let slip = Slip::along(
+                self.speed,
+                self.speed * interval.dt,
+                &self.base_speed,
+                x_start,
+                x_end,
+            );
+            element.step(slip, interval, self.pressure.at(x_end), self.law);
+        }
+    }
+
+    /// Node k to node k + 1, with the sweeps' arithmetic.
+    #[inline(always)]
+    fn whole_slot(&self, element: &mut TreadElement, k: usize) {
+        let (here, next) = (&self.work[k], &self.work[k + 1]);
+        let slip = Slip {
+            travel_m: next.slot_travel_m,
+            start_m_per_s: here.slip_m_per_s,
+            end_m_per_s: next.slip_m_per_s,
+        };
+        element.step(slip, self.slot, next.pressure_pa, self.law);
+    }
+
+    /// The entered elements: element i entered i + θ_end slots before the end, a slot behind
+    /// element i − 1 on the one path from the leading edge.
+    fn march_entered(&self, entered: &mut [TreadElement]) {
+        let mut marched = TreadElement::default();
+        let count = entered.len();
+        for (i, slot) in entered.iter_mut().enumerate() {
+            let mut element = marched;
+            let x_end = TreadState::position(self.nodes, i, self.phase_end);
+            self.part_step(&mut element, self.nodes[i], x_end, self.last_part);
+            element.damping_stress_pa = 0.0;
+            *slot = element;
+            if i + 1 < count {
+                self.whole_slot(&mut marched, i);
+            }
+        }
+    }
+}
+
+/// A piece of an old element's path in a travel: the rest of the slot it starts in, a whole
+/// slot from node `k` of its path to the next, or the part slot it ends in.
+#[derive(Debug, Clone, Copy)]
+enum Piece {
+    First,
+    Whole { k: usize },
+    Last,
+}
+
+/// Old element `j`'s path in a travel: from where it is to where it ends as element
+/// j + entered, pieces 0..=last.
+struct Path<'a> {
+    course: &'a Course<'a>,
+    j: usize,
+    x_start: f64,
+    x_end: f64,
+    /// Pieces from here on hold the path's last SLIDE_MEMORY_RELAXATIONS relaxation times.
+    remembered_from: usize,
+}
+
+impl<'a> Path<'a> {
+    fn new(course: &'a Course<'a>, j: usize) -> Path<'a> {
+        let (work, last) = (course.work, course.last);
+        // Each piece's relaxation taken at its start's pressure, the higher in the rear.
+        let mut relaxations = course.phase_end * work[j + last].slot_relaxations;
+        let mut k = last;
+        while k > 1 && relaxations < SLIDE_MEMORY_RELAXATIONS {
+            k -= 1;
+            relaxations += work[j + k].slot_relaxations;
+        }
+        Path {
+            course,
+            j,
+            x_start: TreadState::position(course.nodes, j, course.phase_start),
+            x_end: TreadState::position(course.nodes, j + last, course.phase_end),
+            remembered_from: k,
+        }
+    }
+
+    /// Piece `k` of the path.
+    #[inline(always)]
+    fn piece(&self, k: usize) -> Piece {
+        if k == 0 {
+            Piece::First
+        } else if k < self.course.last {
+            Piece::Whole { k }
+        } else {
+            Piece::Last
+        }
+    }
+
+    /// Steps the element over piece `k`.
+    #[inline(always)]
+    fn step(&self, element: &mut TreadElement, k: usize) {
+        let (c, j) = (self.course, self.j);
+        match self.piece(k) {
+            Piece::First => c.part_step(element, self.x_start, c.nodes[j + 1], c.first_part),
+            Piece::Whole { k } => c.whole_slot(element, j + k),
+            Piece::Last => c.part_step(element, c.nodes[j + c.last], self.x_end, c.last_part),
+        }
+    }
+
+    /// A stuck tip's travel over piece `k` [m], and its stick limit where the piece ends [m].
+    #[inline(always)]
+    fn stuck_move(&self, k: usize) -> (f64, f64) {
+        let (c, j) = (self.course, self.j);
+        match self.piece(k) {
+            Piece::First => {
+                let travel = c.speed * c.first_part.dt - (self.x_start - c.nodes[j + 1]);
+                (travel, c.work[j + 1].stick_limit_m)
+            }
+            Piece::Whole { k } => {
+                let node = &c.work[j + k + 1];
+                (node.slot_travel_m, node.stick_limit_m)
+            }
+            Piece::Last => {
+                let travel = c.speed * c.last_part.dt - (c.nodes[j + c.last] - self.x_end);
+                (
+                    travel,
+                    c.law.stick_limit_m_per_pa * c.pressure.at(self.x_end),
+                )
+            }
+        }
+    }
+
+    /// Moves `element` along the whole path.
+    fn take(&self, element: &mut TreadElement) {
+        let mut m = 0;
+        while m <= self.course.last {
+            m = if element.is_sliding() {
+                self.slide(element, m)
+            } else {
+                self.stuck_run(element, m)
+            };
+        }
+        element.damping_stress_pa = 0.0;
+    }
+
+    /// A stuck tip from piece `m`: exact while the trial stays within the static limit at each
+    /// piece's end (the whole slots' limits read from the node work, the inner loop of a
+    /// travel), then the step of the piece it breaks away in. Returns the next piece.
+    fn stuck_run(&self, element: &mut TreadElement, m: usize) -> usize {
+        let (c, j, last) = (self.course, self.j, self.course.last);
+        let mut trial = element.deformation_m;
+        // Whether the trial passes the limit over piece k; it moves on if not.
+        let breaks_in = |k: usize, trial: &mut f64| {
+            let (travel, stick_limit) = self.stuck_move(k);
+            let next = *trial + travel;
+            let beyond = next.abs() > stick_limit;
+            if !beyond {
+                *trial = next;
+            }
+            beyond
+        };
+        let mut k = m;
+        let breaks = 'run: {
+            if k == 0 {
+                if breaks_in(0, &mut trial) {
+                    break 'run true;
+                }
+                k = 1;
+            }
+            while k < last {
+                let node = &c.work[j + k + 1];
+                let next = trial + node.slot_travel_m;
+                if next.abs() > node.stick_limit_m {
+                    break 'run true;
+                }
+                trial = next;
+                k += 1;
+            }
+            breaks_in(last, &mut trial)
+        };
+        element.deformation_m = trial;
+        if !breaks {
+            return last + 1;
+        }
+        self.step(element, k);
+        k + 1
+    }
+
+    /// A sliding tip from piece `m`: in one update up to the remembered pieces where it slides
+    /// at every node on the way (the bound there, its sliding speed taken as the drag, stays
+    /// under its deformation plus the ground's travel), else over piece `m`. Returns the next
+    /// piece.
+    fn slide(&self, element: &mut TreadElement, m: usize) -> usize {
+        let (c, j, until) = (self.course, self.j, self.remembered_from);
+        let skips = c.one_sign && until > m + 1 && element.slide_direction == c.slip_direction && {
+            // Over piece m from its own deformation, then node by node.
+            let drag = c.slip_direction * self.stuck_move(m).0;
+            let node = &c.work[j + m + 1];
+            drag > 0.0
+                && element.deformation_m.abs() + drag > node.slide_bound_m
+                && node.slides_until >= j + until
+        };
+        if !skips {
+            self.step(element, m);
+            return m + 1;
+        }
+        let (from, dt) = if m == 0 {
+            let whole_slots = (until - 1) as f64 * c.slot.dt;
+            (self.x_start, c.first_part.dt + whole_slots)
+        } else {
+            (c.nodes[j + m], (until - m) as f64 * c.slot.dt)
+        };
+        c.part_step(element, from, c.nodes[j + until], Interval::new(dt));
+        until
     }
 }
 
