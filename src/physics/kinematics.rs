@@ -80,48 +80,16 @@ impl Kinematics {
         }
     }
 
-    /// ξ of a point x (inverse of the node map).
+    /// ξ of a point x (inverse of the node map): atan(x/h)/φa for the rigid rotation, x/a for
+    /// the brush.
     pub fn xi(self, contact: &Contact, x_m: f64) -> f64 {
-        self.xi_map(contact).at(x_m)
-    }
-
-    /// The inverse node map with its constants computed once, for many points.
-    pub fn xi_map(self, contact: &Contact) -> XiMap {
         let a = contact.half_length_m;
         match self {
             Kinematics::RigidRotation => {
                 let h = contact.loaded_radius_m;
-                XiMap::RigidRotation {
-                    loaded_radius_m: h,
-                    half_angle_rad: math::atan(a / h),
-                }
+                math::atan(x_m / h) / math::atan(a / h)
             }
-            Kinematics::ConstantSpeed => XiMap::ConstantSpeed { half_length_m: a },
-        }
-    }
-}
-
-/// ξ(x): atan(x/h)/φa for the rigid rotation, x/a for the brush.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum XiMap {
-    RigidRotation {
-        loaded_radius_m: f64,
-        half_angle_rad: f64,
-    },
-    ConstantSpeed {
-        half_length_m: f64,
-    },
-}
-
-impl XiMap {
-    #[inline]
-    pub fn at(&self, x_m: f64) -> f64 {
-        match *self {
-            XiMap::RigidRotation {
-                loaded_radius_m,
-                half_angle_rad,
-            } => math::atan(x_m / loaded_radius_m) / half_angle_rad,
-            XiMap::ConstantSpeed { half_length_m } => x_m / half_length_m,
+            Kinematics::ConstantSpeed => x_m / a,
         }
     }
 }
