@@ -120,29 +120,10 @@ pub fn solve_into(
     } else {
         march.locked(out)
     };
-    // Trapezoid rule, split at each breakaway, where the stress has a kink.
-    let (x, tau, vs) = (&out.x_m, &out.stress_pa, &out.sliding_speed_m_per_s);
-    let mut force_integral = 0.0;
-    let mut power_integral = 0.0;
-    let mut stuck_length = 0.0;
-    for k in 1..=m {
-        let width = x[k - 1] - x[k];
-        let x_c = out.breakaway_x_m[k];
-        if x_c.is_nan() {
-            force_integral += 0.5 * width * (tau[k - 1] + tau[k]);
-            if out.stuck[k - 1] && out.stuck[k] {
-                stuck_length += width;
-            }
-        } else {
-            let tau_c = out.breakaway_stress_pa[k];
-            force_integral += 0.5 * (x[k - 1] - x_c) * (tau[k - 1] + tau_c)
-                + 0.5 * (x_c - x[k]) * (tau_c + tau[k]);
-            stuck_length += x[k - 1] - x_c;
-        }
-        power_integral += 0.5 * width * ((tau[k - 1] * vs[k - 1]).abs() + (tau[k] * vs[k]).abs());
-    }
+    let (force_integral, power_integral, stuck_length) = trapezoid_integrals(out);
     let a = contact.half_length_m;
     let fx = -contact.width_m * force_integral;
+    let vs = &out.sliding_speed_m_per_s;
     let max_slide = vs.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
     // C starts the sliding zone that reaches the trailing edge.
     let breakaway_travel = match breakaway {
@@ -171,6 +152,32 @@ pub fn solve_into(
         }
     }
     Ok(())
+}
+
+/// ∫τ dx, ∫|τ·Vs| dx and the stuck length over the solution's nodes: the trapezoid rule, split
+/// at each breakaway, where the stress has a kink.
+fn trapezoid_integrals(out: &SteadySolution) -> (f64, f64, f64) {
+    let (x, tau, vs) = (&out.x_m, &out.stress_pa, &out.sliding_speed_m_per_s);
+    let mut force_integral = 0.0;
+    let mut power_integral = 0.0;
+    let mut stuck_length = 0.0;
+    for k in 1..=out.intervals() {
+        let width = x[k - 1] - x[k];
+        let x_c = out.breakaway_x_m[k];
+        if x_c.is_nan() {
+            force_integral += 0.5 * width * (tau[k - 1] + tau[k]);
+            if out.stuck[k - 1] && out.stuck[k] {
+                stuck_length += width;
+            }
+        } else {
+            let tau_c = out.breakaway_stress_pa[k];
+            force_integral += 0.5 * (x[k - 1] - x_c) * (tau[k - 1] + tau_c)
+                + 0.5 * (x_c - x[k]) * (tau_c + tau[k]);
+            stuck_length += x[k - 1] - x_c;
+        }
+        power_integral += 0.5 * width * ((tau[k - 1] * vs[k - 1]).abs() + (tau[k] * vs[k]).abs());
+    }
+    (force_integral, power_integral, stuck_length)
 }
 
 #[derive(Debug, Clone, Copy)]

@@ -755,13 +755,9 @@ impl TreadState {
             return false;
         }
         let phase_start = self.phase;
-        let moved = sweep.phase_end - phase_start;
         let interval = Interval::new(sweep.dt);
-        let kx = law.stiffness_n_per_m3;
-        let static_limit = law.friction.static_limit();
         let base_speed = kinematics.base_speed_law(contact, sweep.omega_rad_per_s);
         let centre_travel = sweep.speed_m_per_s * sweep.dt;
-        let n = self.elements.len();
         for (m, node) in self.moves.iter_mut().zip(self.nodes_m.windows(2)) {
             let x_start = Self::between(node, phase_start);
             let x_end = Self::between(node, sweep.phase_end);
@@ -794,36 +790,44 @@ impl TreadState {
             element.damping_stress_pa = 0.0;
         }
         if damped {
-            for j in 0..n {
-                let before = self.scratch[j];
-                let behind = self.scratch.get(j + 1);
-                let element = &mut self.elements[j];
-                // The field's rate is taken only where the tread sticks on both sides: across a
-                // stick/slip boundary the difference is no rate, and it would reverse the stress.
-                if element.is_sliding()
-                    || before.is_sliding()
-                    || behind.is_some_and(|e| e.is_sliding())
-                {
-                    continue;
-                }
-                element.damping_stress_pa = if sweep.dt < MIN_RATE_SUBSTEP_S {
-                    // Positions differ by rounding only: no rate to take, the stress stays.
-                    before.damping_stress_pa
-                } else {
-                    // The deformation field where element j ends, before this substep: between
-                    // the old j and the old j + 1 (the material moves toward the trailing edge).
-                    let old = before.deformation_m;
-                    let behind = behind.map_or(old, |e| e.deformation_m);
-                    let field_before = old + moved * (behind - old);
-                    let rate = (element.deformation_m - field_before) * interval.per_dt;
-                    let elastic = kx * element.deformation_m;
-                    let limit = static_limit * self.moves[j].pressure_pa;
-                    // Within the friction limit: the damper cannot make the tip slide.
-                    (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
-                };
-            }
+            self.damp(law, sweep, phase_start, interval);
         }
         true
+    }
+
+    /// The low-speed damping stress of a sweep's stuck elements (see [`Sweep::damping_s`]), from
+    /// the elements before it (in `scratch`) and after it, the phase having moved from
+    /// `phase_start`.
+    fn damp(&mut self, law: &TreadLaw, sweep: Sweep, phase_start: f64, interval: Interval) {
+        let moved = sweep.phase_end - phase_start;
+        let kx = law.stiffness_n_per_m3;
+        let static_limit = law.friction.static_limit();
+        for j in 0..self.elements.len() {
+            let before = self.scratch[j];
+            let behind = self.scratch.get(j + 1);
+            let element = &mut self.elements[j];
+            // The field's rate is taken only where the tread sticks on both sides: across a
+            // stick/slip boundary the difference is no rate, and it would reverse the stress.
+            if element.is_sliding() || before.is_sliding() || behind.is_some_and(|e| e.is_sliding())
+            {
+                continue;
+            }
+            element.damping_stress_pa = if sweep.dt < MIN_RATE_SUBSTEP_S {
+                // Positions differ by rounding only: no rate to take, the stress stays.
+                before.damping_stress_pa
+            } else {
+                // The deformation field where element j ends, before this substep: between
+                // the old j and the old j + 1 (the material moves toward the trailing edge).
+                let old = before.deformation_m;
+                let behind = behind.map_or(old, |e| e.deformation_m);
+                let field_before = old + moved * (behind - old);
+                let rate = (element.deformation_m - field_before) * interval.per_dt;
+                let elastic = kx * element.deformation_m;
+                let limit = static_limit * self.moves[j].pressure_pa;
+                // Within the friction limit: the damper cannot make the tip slide.
+                (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
+            };
+        }
     }
 
     /// The summary of where the last moves took the elements, before the slot rule: ending on a
