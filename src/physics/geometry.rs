@@ -250,14 +250,14 @@ impl Contact {
         let loaded_radius_m = tire.free_radius_m - deflection_m;
         let load_n = load_n.max(0.0);
         // A contact shorter than a nanometre carries nothing (its peak pressure would not be
-        // finite: found by the fuzzer with extreme constants and a vanishing deflection).
+        // finite, as with extreme constants and a vanishing deflection).
         if load_n == 0.0 || geometric_length_m < MIN_CONTACT_LENGTH_M {
             return Ok(Contact::airborne(tire));
         }
         let pressure =
             PressureProfile::new(shape, load_n, geometric_length_m, tire.contact_width_m);
-        // A denormal width passes "positive" but gives an infinite pressure (found by the
-        // fuzzer in a restored state's constants).
+        // A denormal width passes "positive" but gives an infinite pressure (a restored
+        // state's constants may hold one).
         if !pressure.parabola_peak_pa.is_finite() {
             return Err(ContactError::NonFinite {
                 quantity: "contact pressure (Fz over tire.wc and the contact length)",

@@ -418,9 +418,7 @@ impl ContactModel {
         const LONGEST_SLOT_S: f64 = 1e9;
         if slots_per_s * LONGEST_SLOT_S > 1.0 {
             // The march holds the spin, so an integrated wheel's steady state is the prescribed
-            // wheel's at the same spin. (It used to march with the wheel's torsional substep: a
-            // crawling wheel's slot of minutes took millions of them, the fuzzer's
-            // state_payload timeout.)
+            // wheel's at the same spin, at the cost of one march however slow the wheel crawls.
             self.tread
                 .march_steady(&contact, p.kinematics, &law, speed, omega, slots_per_s);
         } else {

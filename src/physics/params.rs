@@ -59,7 +59,7 @@ impl LowSpeedDamping {
     }
 }
 
-/// Default N: within 0.5 % of a 10× finer solution in the Table 6 case (see the README).
+/// Default N: close to a 10× finer solution in the Table 6 case (the README gives how close).
 pub const DEFAULT_ELEMENT_COUNT: usize = 40;
 /// Pressure limit of the limited shape when it is chosen without one [Pa].
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;

@@ -103,8 +103,8 @@ impl Interval {
 /// tip exactly (V·dt minus its base's travel), and its values where the substep starts and ends,
 /// between which the drag of Eq. 19 runs linearly. A drag taken constant per substep would jump
 /// at every substep's end, and the sliding speed and μ with it: where a sliding tip is near
-/// sticking again, the jump decided whether it did, and so where communication steps cut the
-/// slots moved Fx by up to 0.9 % of μ·Fz.
+/// sticking again, the jump would decide whether it did, and so where communication steps cut
+/// the slots would move Fx.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Slip {
     pub travel_m: f64,
@@ -164,9 +164,7 @@ impl TreadElement {
     /// holds up to the static limit μ(0)·p; a sliding one up to μ(Vs)·p, with Vs from Eq. 19
     /// relaxing toward the ground's drag along the slide. Where the trial stays within that
     /// bound the element sticks again, so a tip never slides against the drag.
-    /// Always inlined: it is the inner loop of every sweep, and left to itself the compiler
-    /// stopped inlining it once the steady march called it from a simpler loop (16 % more
-    /// instructions per step).
+    /// Always inlined: it is the inner loop of every sweep, the steady march and the travel.
     #[inline(always)]
     pub fn step(&mut self, slip: Slip, interval: Interval, pressure_pa: f64, law: &TreadLaw) {
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
@@ -533,7 +531,7 @@ impl TreadState {
             e.slide_direction = -e.slide_direction;
         }
         // 1 − θ rounds to 1 for θ below half an ulp of 1: the phase must stay below 1, or the
-        // next substep would last zero seconds (found by the fuzzer: a NaN spin).
+        // next substep would last zero seconds (and give a NaN spin).
         const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
         self.phase = if self.phase > 0.0 {
             (1.0 - self.phase).min(BELOW_ONE)

@@ -39,9 +39,9 @@ impl Travel {
 
 /// A sliding tip's sliding speed forgets where it started within a few relaxation times
 /// β·p/Kx of Eq. 19: over a long travel, a tip that slides takes its path's last this many
-/// relaxation times slot by slot, and what comes before in one update (e⁻⁴, 2 % of the error
-/// of that update, is left). Over the envelope grid the travel then follows the slot-by-slot
-/// tread within 0.004 % of μ·Fz (tests/stepping.rs; with 2 it was 0.045 %, with 9 0.002 %).
+/// relaxation times slot by slot, and what comes before in one update (e⁻⁴ of the error of that
+/// update is left; tests/stepping.rs holds the travel to the slot-by-slot tread over the
+/// envelope grid).
 const SLIDE_MEMORY_RELAXATIONS: f64 = 4.0;
 
 /// What a travel takes at each node of the contact, once for all the elements that pass it.
