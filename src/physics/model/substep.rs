@@ -231,10 +231,11 @@ impl ContactModel {
             a.slots_crossed += plan.length_s * now.slots_per_s;
             a.held_slots += plan.length_s * now.slots_per_s;
         }
-        Ok(self.finish(advance, end))
+        Ok(self.finish(&mut advance, end))
     }
 
     /// Checks the step and its inputs, and what the advance starts from.
+    #[inline]
     fn begin<'a>(
         &self,
         dt: f64,
@@ -276,8 +277,8 @@ impl ContactModel {
 
     /// Leaves the contact (and its nodes) as the end inputs define it, so that the state is a
     /// function of what `state()` saves.
-    fn finish(&mut self, mut advance: Advance, end: &Inputs) -> StepReport {
-        let a = &mut advance;
+    #[inline]
+    fn finish(&mut self, a: &mut Advance, end: &Inputs) -> StepReport {
         let p = self.params;
         a.report.note(&a.contact_end, &mut a.was_saturated);
         self.params = p.on_road(end);
@@ -294,10 +295,11 @@ impl ContactModel {
         }
         a.report
             .note_spin(self.wheel_speed_rad_per_s, a.spins, &mut a.spin_was_outside);
-        advance.report
+        a.report
     }
 
     /// The conditions of these inputs and their contact.
+    #[inline]
     fn conditions(&self, (inputs, contact): (Inputs, Contact)) -> Conditions {
         let omega = match self.params.wheel.mode {
             WheelMode::Prescribed => inputs.wheel_speed_rad_per_s,
@@ -318,6 +320,7 @@ impl ContactModel {
 
     /// The next substep's conditions: held inputs, or a ramp's at the middle of the substep that
     /// its values at the substep's start plan, which makes the substep second order in time.
+    #[inline]
     fn conditions_for_substep(&self, advance: &Advance) -> Result<Conditions, ContactError> {
         let (schedule, p) = (&advance.schedule, &self.params);
         let start = self.conditions(schedule.at(p, advance.elapsed)?);
@@ -332,6 +335,7 @@ impl ContactModel {
     /// The next substep under `now`: its kind, the first of [`Substep`]'s that applies, and its
     /// length, the step's rest at most, within the wheel's torsional bound and a ramp's
     /// resolution. `travel`: whether an integrated wheel may travel.
+    #[inline]
     fn plan(&self, advance: &Advance, now: &Conditions, travel: bool) -> Plan {
         let p = &self.params;
         let remaining = advance.remaining();
@@ -348,7 +352,7 @@ impl ContactModel {
         let transit_slots = (self.tread.len() + 1) as f64;
         // The low-speed damping's rate depends on where the substeps cut the slots: slot by
         // slot under it.
-        let undamped = p.damping.at(now.inputs.speed_m_per_s) == 0.0;
+        let undamped = || p.damping.at(now.inputs.speed_m_per_s) == 0.0;
         if !now.contact.is_loaded() {
             return plan(Substep::Unloaded, longest);
         }
@@ -359,12 +363,12 @@ impl ContactModel {
             && self.stepping == Stepping::MultiSlot
             && advance.held_slots > transit_slots
             && slots > 0.0
-            && undamped
+            && undamped()
         {
             return plan(Substep::Periodic, remaining);
         }
         if let Some(tread) = self.stepping.travel_tread() {
-            if travel && p.wheel.mode == WheelMode::Integrated && undamped {
+            if travel && p.wheel.mode == WheelMode::Integrated && undamped() {
                 let length_s = remaining.min(MAX_TRAVEL_S).min(ramp_bound);
                 return plan(Substep::Travel(tread), length_s);
             }
@@ -390,6 +394,7 @@ impl ContactModel {
 
     /// The longest substep the wheel allows [s]: an integrated wheel's torsional mode on the
     /// sticking tread needs SUBSTEPS_PER_RADIAN substeps per radian to stay stable.
+    #[inline]
     fn torsional_bound(&self, contact: &Contact) -> f64 {
         let p = &self.params;
         match (p.wheel.mode, contact.is_loaded()) {
@@ -411,6 +416,7 @@ impl ContactModel {
     }
 
     /// Takes a planned substep's move of the tread, by the function of its kind.
+    #[inline]
     fn take(&mut self, plan: Plan, now: &Conditions, law: &TreadLaw) -> Taken {
         let p = self.params;
         let speed = self.direction * now.inputs.speed_m_per_s;
@@ -540,6 +546,7 @@ impl ContactModel {
     /// The wheel over a substep of `length_s` that left `taken`: a prescribed wheel's spin is
     /// the input's, a travel moved an integrated one already, and otherwise an integrated wheel
     /// steps explicitly on the force where the tread ended.
+    #[inline]
     fn move_wheel(&mut self, now: &Conditions, law: &TreadLaw, length_s: f64, taken: Taken) {
         let p = &self.params;
         self.wheel_speed_rad_per_s = match (p.wheel.mode, taken) {
