@@ -418,50 +418,67 @@ impl ContactModel {
     /// Takes a planned substep's move of the tread, by the function of its kind.
     #[inline]
     fn take(&mut self, plan: Plan, now: &Conditions, law: &TreadLaw) -> Taken {
-        let p = self.params;
-        let speed = self.direction * now.inputs.speed_m_per_s;
-        let omega = self.direction * now.omega;
         match plan.substep {
-            Substep::Unloaded => self.tread.unload(),
-            Substep::QuasiSteady => {
-                let slots = now.slots_per_s;
-                let tread = &mut self.tread;
-                tread.march_steady(&now.contact, p.kinematics, law, speed, omega, slots);
+            Substep::Unloaded => {
+                self.tread.unload();
+                Taken::Moved
             }
+            Substep::QuasiSteady => self.take_quasi_steady(now, law),
             Substep::Periodic => self.take_periodic(plan.length_s, now, law),
-            Substep::Travel(tread) => {
-                return match self.take_travel(now, law, plan.length_s, tread) {
-                    Some(spin) => Taken::Spin(spin),
-                    None => Taken::Declined,
-                };
-            }
-            Substep::SkipSlots => {}
+            Substep::Travel(tread) => match self.take_travel(now, law, plan.length_s, tread) {
+                Some(spin) => Taken::Spin(spin),
+                None => Taken::Declined,
+            },
+            // The tread repeats itself: it stays as it is.
+            Substep::SkipSlots => Taken::Moved,
             Substep::Sweep {
                 phase_end,
                 summarize,
-            } => {
-                let sweep = Sweep {
-                    dt: plan.length_s,
-                    phase_end,
-                    speed_m_per_s: speed,
-                    omega_rad_per_s: omega,
-                    damping_s: p.damping.at(now.inputs.speed_m_per_s),
-                };
-                let (contact, kinematics) = (&now.contact, p.kinematics);
-                if summarize {
-                    let summary = self.tread.sweep(contact, kinematics, law, sweep);
-                    return Taken::Summary(summary);
-                }
-                self.tread
-                    .sweep_unsummarized(contact, kinematics, law, sweep);
-            }
+            } => self.take_sweep(plan.length_s, phase_end, summarize, now, law),
         }
+    }
+
+    /// [`Substep::QuasiSteady`]: the steady march of the substep's conditions.
+    fn take_quasi_steady(&mut self, now: &Conditions, law: &TreadLaw) -> Taken {
+        let speed = self.direction * now.inputs.speed_m_per_s;
+        let omega = self.direction * now.omega;
+        let kinematics = self.params.kinematics;
+        self.tread
+            .march_steady(&now.contact, kinematics, law, speed, omega, now.slots_per_s);
+        Taken::Moved
+    }
+
+    /// [`Substep::Sweep`]: every element one update of `dt` on to `phase_end`, the quadrature of
+    /// where they end taken on the way when `summarize`.
+    #[inline]
+    fn take_sweep(
+        &mut self,
+        dt: f64,
+        phase_end: f64,
+        summarize: bool,
+        now: &Conditions,
+        law: &TreadLaw,
+    ) -> Taken {
+        let p = &self.params;
+        let sweep = Sweep {
+            dt,
+            phase_end,
+            speed_m_per_s: self.direction * now.inputs.speed_m_per_s,
+            omega_rad_per_s: self.direction * now.omega,
+            damping_s: p.damping.at(now.inputs.speed_m_per_s),
+        };
+        let (contact, kinematics) = (&now.contact, p.kinematics);
+        if summarize {
+            return Taken::Summary(self.tread.sweep(contact, kinematics, law, sweep));
+        }
+        self.tread
+            .sweep_unsummarized(contact, kinematics, law, sweep);
         Taken::Moved
     }
 
     /// [`Substep::Periodic`]: the steady march (cached) moved on to where `length_s` takes the
     /// phase.
-    fn take_periodic(&mut self, length_s: f64, now: &Conditions, law: &TreadLaw) {
+    fn take_periodic(&mut self, length_s: f64, now: &Conditions, law: &TreadLaw) -> Taken {
         let slots = now.slots_per_s;
         let (_, phase_end) = self.tread.phase_after(length_s, slots);
         let sweep = Sweep {
@@ -474,6 +491,7 @@ impl ContactModel {
         let kinematics = self.params.kinematics;
         self.tread
             .steady_moved_to(&now.contact, kinematics, law, sweep, slots);
+        Taken::Moved
     }
 
     /// [`Substep::Travel`]: an integrated wheel under inputs held over the travel (a ramp's at
