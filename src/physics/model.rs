@@ -2,492 +2,16 @@
 
 use super::error::{finite, ContactError};
 use super::friction::FrictionParams;
-use super::geometry::{Contact, RollingRadiusLaw, TireParams, LIGHT_LOAD_JOIN_DEFLECTION_M};
-use super::kinematics::{xi_rate, Kinematics};
-use super::math;
-use super::pressure::PressureShape;
-use super::tread::{
-    Sweep, Travel, TreadElement, TreadLaw, TreadState, TreadSummary, SHORTEST_MOVE_S,
-};
-use super::wheel::{self, WheelMode, WheelParams};
+use super::geometry::Contact;
+use super::kinematics::xi_rate;
+use super::params::non_negative;
+use super::params::{Inputs, ModelParams};
+pub use super::params::{DEFAULT_ELEMENT_COUNT, DEFAULT_PRESSURE_LIMIT_PA};
+use super::tread::{TreadElement, TreadState};
+use super::wheel;
 
-/// Every constant of the model.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct ModelParams {
-    pub tire: TireParams,
-    /// Kx, longitudinal tread stiffness per unit contact area [N/m³].
-    pub tread_stiffness_n_per_m3: f64,
-    /// N, tread elements in the contact (fixed at construction).
-    pub element_count: usize,
-    pub kinematics: Kinematics,
-    pub pressure: PressureShape,
-    pub friction: FrictionParams,
-    pub wheel: WheelParams,
-    pub damping: LowSpeedDamping,
-    pub stepping: Stepping,
-}
-
-/// How [`ContactModel::advance_ramp`] moves the tread under held inputs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-pub enum Stepping {
-    /// Elements cross several slots per update, so that a step's cost does not grow with the
-    /// speed. A prescribed wheel: once every element has entered under the held inputs, the
-    /// tread repeats itself slot after slot, and a step takes the steady march (cached) moved on
-    /// to its end phase. An integrated wheel under held inputs: travels of up to
-    /// [`MAX_TRAVEL_S`], the wheel's trapezoid implicit in the sticking tread's stiffness and the
-    /// tread moved at the mean spin it predicts ([`TreadState::travel`]). Slot by slot under the
-    /// low-speed damping, within ramps, near lock, and on a prescribed wheel until the inputs
-    /// were held for a transit.
-    #[default]
-    MultiSlot,
-    /// Slot by slot always, the wheel explicit per substep, the periodic shortcut only within one
-    /// advance: the scheme before, kept as the reference the tests compare `MultiSlot` with.
-    SlotLimited,
-    /// `MultiSlot`'s travels of an integrated wheel with the tread moved slot by slot in them:
-    /// the reference for the travel's tread alone, the wheel's scheme being the same.
-    SlotLimitedTread,
-}
-
-/// How a travel moves the tread: see [`Stepping`].
-#[derive(Debug, Clone, Copy)]
-enum TravelTread {
-    InOneUpdate,
-    SlotBySlot,
-}
-
-impl Stepping {
-    /// How an integrated wheel's travels move the tread under this stepping; `None`: it does
-    /// not travel.
-    fn travel_tread(self) -> Option<TravelTread> {
-        match self {
-            Stepping::MultiSlot => Some(TravelTread::InOneUpdate),
-            Stepping::SlotLimited => None,
-            Stepping::SlotLimitedTread => Some(TravelTread::SlotBySlot),
-        }
-    }
-}
-
-/// A damping of the tread's deformation rate at a fixed place in the contact, faded out above
-/// `fade_speed`: the paper's model has none, and without it the wheel-on-tread torsional mode
-/// is undamped at walking speeds (see the README). It vanishes in the steady state, so the
-/// paper's steady distributions are unchanged; Pacejka's tire models add the same kind of
-/// low-speed damping.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct LowSpeedDamping {
-    /// T in τ = Kx·(e + T·∂e/∂t) [s]; 0 switches it off.
-    pub time_s: f64,
-    /// Full below, cosine fade to zero at this wheel-centre speed [m/s].
-    pub fade_speed_m_per_s: f64,
-}
-
-impl Default for LowSpeedDamping {
-    fn default() -> Self {
-        LowSpeedDamping {
-            time_s: 2.5e-3,
-            fade_speed_m_per_s: 3.0,
-        }
-    }
-}
-
-impl LowSpeedDamping {
-    /// T at this wheel-centre speed: T·(1 + cos(π·|V|/fade))/2 below the fade speed.
-    pub fn at(&self, speed_m_per_s: f64) -> f64 {
-        let v = speed_m_per_s.abs();
-        if self.time_s <= 0.0 || v >= self.fade_speed_m_per_s {
-            0.0
-        } else {
-            0.5 * self.time_s
-                * (1.0 + math::cos(std::f64::consts::PI * v / self.fade_speed_m_per_s))
-        }
-    }
-}
-
-/// Default N: within 0.5 % of a 10× finer solution in the Table 6 case (see the README).
-pub const DEFAULT_ELEMENT_COUNT: usize = 40;
-/// Pressure limit of the limited shape when it is chosen without one [Pa].
-pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
-/// Longest substep of an integrated wheel off the ground [s]. (On the ground, with held inputs it
-/// takes the substep its torsional mode allows: a 0.1 ms cap there cost the ABS-like step at low
-/// speed up to three times the substeps and moved stop distances by under 0.1 %.)
-pub const MAX_SUBSTEP_S: f64 = 1e-4;
-/// Longest substep of ramped inputs, and longest travel of an integrated wheel within a ramp [s]:
-/// a ramp's substep takes its inputs at its middle, and against the ramp in 50 pieces
-/// (tests/stepping.rs) 0.25 ms stays as close as 0.1 ms did on a prescribed wheel (0.51 % of μ·Fz
-/// at 1.5 m/s, 0.46 % above) at half the substeps, where 0.5 ms gave 0.71 % and slot-long
-/// substeps 1.2 % at 1.5 m/s. An integrated wheel: travels of 0.25 ms 0.51 % above 3 m/s, against
-/// 0.40 % slot by slot with its explicit wheel at twice the cost; slot by slot under the
-/// low-speed damping 0.68 % at 1.5 m/s (0.1 ms substeps: 0.69 %, twice the cost).
-pub const MAX_RAMP_SUBSTEP_S: f64 = 2.5e-4;
-/// The longest travel of an integrated wheel [s]: its trapezoid takes Fx linear in time over it.
-pub const MAX_TRAVEL_S: f64 = 1e-3;
-/// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
-const SUBSTEPS_PER_RADIAN: f64 = 5.0;
-/// A contact crossed faster than this is taken as quasi-steady within the substep [s].
-const MIN_TRANSIT_S: f64 = 1e-6;
-
-impl Default for ModelParams {
-    /// The paper's Table 6 example on the 145 R 13, Kx as docs/model.md, The choices the paper leaves open, sets it.
-    fn default() -> Self {
-        ModelParams {
-            tire: TireParams::default(),
-            tread_stiffness_n_per_m3: 3.0e7,
-            element_count: DEFAULT_ELEMENT_COUNT,
-            kinematics: Kinematics::RigidRotation,
-            pressure: PressureShape::Parabolic,
-            friction: FrictionParams::default(),
-            wheel: WheelParams::default(),
-            damping: LowSpeedDamping::default(),
-            stepping: Stepping::default(),
-        }
-    }
-}
-
-fn positive(quantity: &'static str, value: f64) -> Result<(), ContactError> {
-    finite(quantity, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(ContactError::OutOfRange {
-            quantity,
-            value,
-            valid: "(0, inf)",
-        })
-    }
-}
-
-fn non_negative(quantity: &'static str, value: f64) -> Result<(), ContactError> {
-    finite(quantity, value)?;
-    if value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ContactError::OutOfRange {
-            quantity,
-            value,
-            valid: "[0, inf)",
-        })
-    }
-}
-
-impl ModelParams {
-    /// Checks that every constant means something and that the geometry exists (docs/model.md, Geometry).
-    pub fn validate(&self) -> Result<(), ContactError> {
-        let t = &self.tire;
-        positive("tire.R0", t.free_radius_m)?;
-        positive("tire.wc", t.contact_width_m)?;
-        positive("tire.C1", t.deflection_c1_m2_per_n)?;
-        non_negative("tire.C2", t.deflection_c2_per_m)?;
-        non_negative("tire.po", t.carcass_rigidity_pa)?;
-        positive("tire.A", t.length_coeff_a)?;
-        non_negative("tire.B", t.length_coeff_b_per_m)?;
-        positive("tread.Kx", self.tread_stiffness_n_per_m3)?;
-        if self.element_count < 4 {
-            return Err(ContactError::OutOfRange {
-                quantity: "tread.n",
-                value: self.element_count as f64,
-                valid: "[4, inf)",
-            });
-        }
-        if let PressureShape::Limited { limit_pa } = self.pressure {
-            positive("pressure.pLim", limit_pa)?;
-        }
-        let f = &self.friction;
-        non_negative("friction.mu0", f.static_coefficient)?;
-        non_negative("friction.muMin", f.minimum_coefficient)?;
-        non_negative("friction.muK", f.kinetic_coefficient)?;
-        non_negative("friction.beta", f.speed_decay_s_per_m)?;
-        positive("friction.vS", f.stribeck_speed_m_per_s)?;
-        non_negative(
-            "friction.pressureSensitivity",
-            f.pressure_sensitivity_per_pa,
-        )?;
-        positive("wheel.J", self.wheel.inertia_kg_m2)?;
-        non_negative("tread.lowSpeedDamping", self.damping.time_s)?;
-        positive("tread.dampingFadeSpeed", self.damping.fade_speed_m_per_s)?;
-        // Eq. 3 must hold at the join of the light-load law, or no load has a contact, and
-        // up to the validity limit, where the contact must stay within ±45° of the axle.
-        t.contact_length_m(LIGHT_LOAD_JOIN_DEFLECTION_M)?;
-        let top = t.max_deflection_m();
-        let half_angle_ratio = 0.5 * t.contact_length_m(top)? / (t.free_radius_m - top);
-        if half_angle_ratio >= 1.0 {
-            return Err(ContactError::OutOfRange {
-                quantity: "tire.A and tire.B (a/h at the deflection limit)",
-                value: half_angle_ratio,
-                valid: "[0, 1)",
-            });
-        }
-        if t.rolling_radius == RollingRadiusLaw::MagicFormula {
-            self.validate_effective_radius()?;
-        }
-        Ok(())
-    }
-
-    /// MF's rolling radius law: meaningful coefficients, the constant-speed brush (the rigid
-    /// rotation's tread speed makes a sticking tread force-free at a/atan(a/h) only), and
-    /// re > 0 up to the deflection limit (re falls with dR for FREFF ≥ 0; the limit and the
-    /// midpoint are checked for a negative FREFF).
-    fn validate_effective_radius(&self) -> Result<(), ContactError> {
-        let t = &self.tire;
-        let e = &t.effective_radius;
-        non_negative("tire.BREFF", e.breff)?;
-        non_negative("tire.DREFF", e.dreff)?;
-        finite("tire.FREFF", e.freff)?;
-        positive("tire.FNOMIN", e.nominal_load_n)?;
-        positive("tire.Cz", e.vertical_stiffness_n_per_m)?;
-        if self.kinematics != Kinematics::ConstantSpeed {
-            return Err(ContactError::OutOfRange {
-                quantity: "contact.kinematics (tire.rollingRadius = 2, MF's law, needs the \
-                           constant-speed brush, 2: the rigid rotation's tread carries no \
-                           force at re = a/atan(a/h) only)",
-                value: 1.0,
-                valid: "[2, 2]",
-            });
-        }
-        let top = t.max_deflection_m();
-        for deflection_m in [0.5 * top, top] {
-            let re = e.radius_m(t.free_radius_m, deflection_m);
-            if !(re > 0.0 && re <= t.free_radius_m) {
-                return Err(ContactError::OutOfRange {
-                    quantity: "tire.BREFF, tire.DREFF, tire.FREFF, tire.FNOMIN and tire.Cz \
-                               (MF's re at half the deflection limit and at it)",
-                    value: re,
-                    valid: "(0, tire.R0]",
-                });
-            }
-        }
-        Ok(())
-    }
-
-    fn tread_law(&self) -> TreadLaw<'_> {
-        TreadLaw::new(self.tread_stiffness_n_per_m3, &self.friction)
-    }
-
-    /// These parameters on the road of `inputs`: the friction's road scale is an input.
-    pub fn on_road(&self, inputs: &Inputs) -> ModelParams {
-        let mut p = *self;
-        p.friction.road_scale = inputs.road_scale * self.pressure_factor(inputs);
-        p
-    }
-
-    /// The friction's contact-pressure factor 1/(1 + kp·pm) at the inputs' load and pressure,
-    /// pm = Fz/(lc·wc) the contact's mean pressure (lc = 2·a' for the limited shape); 1 when
-    /// kp = 0 or without contact (nothing is computed then).
-    pub fn pressure_factor(&self, inputs: &Inputs) -> f64 {
-        if self.friction.pressure_sensitivity_per_pa == 0.0 {
-            return 1.0;
-        }
-        match Contact::new(
-            &self.tire,
-            self.pressure,
-            inputs.load_n,
-            inputs.inflation_pa,
-        ) {
-            Ok(c) if c.is_loaded() => self
-                .friction
-                .pressure_factor(c.load_n / (2.0 * c.half_length_m * c.width_m)),
-            _ => 1.0,
-        }
-    }
-}
-
-/// What the unit is driven with over a step (all zero by `Default`).
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct Inputs {
-    /// Fz, vertical load; ≤ 0 is a wheel off the ground [N].
-    pub load_n: f64,
-    /// pa, inflation pressure [Pa].
-    pub inflation_pa: f64,
-    /// V, wheel-centre speed, ISO 8855 x [m/s].
-    pub speed_m_per_s: f64,
-    /// ω, wheel spin, > 0 rolling forward [rad/s].
-    pub wheel_speed_rad_per_s: f64,
-    /// Tb ≥ 0, brake torque magnitude [N·m].
-    pub brake_torque_nm: f64,
-    /// Td, drive torque on the wheel, signed, > 0 drives forward [N·m].
-    pub drive_torque_nm: f64,
-    /// Road friction: multiplies the friction law (1 dry). The model copies it into its
-    /// [`FrictionParams::road_scale`] at every substep.
-    pub road_scale: f64,
-}
-
-impl Inputs {
-    /// Table 6: Fz = 3000 N, pa = 2 bar, V = 40 m/s, braking at λ0 = 15 %.
-    pub fn table6(tire: &TireParams) -> Inputs {
-        let (load_n, inflation_pa, speed_m_per_s) = (3000.0, 2e5, 40.0);
-        let h = tire.free_radius_m - tire.deflection_m(load_n, inflation_pa).unwrap_or(0.0);
-        Inputs {
-            load_n,
-            inflation_pa,
-            speed_m_per_s,
-            wheel_speed_rad_per_s: (1.0 - 0.15) * speed_m_per_s / h,
-            brake_torque_nm: 0.0,
-            drive_torque_nm: 0.0,
-            road_scale: 1.0,
-        }
-    }
-
-    fn validate(&self) -> Result<(), ContactError> {
-        finite("Fz", self.load_n)?;
-        finite("pa", self.inflation_pa)?;
-        finite("V", self.speed_m_per_s)?;
-        finite("omega", self.wheel_speed_rad_per_s)?;
-        finite("Td", self.drive_torque_nm)?;
-        non_negative("friction.scale", self.road_scale)?;
-        non_negative("Tb", self.brake_torque_nm)
-    }
-
-    /// +1 when the tread travels from +a to −a (forward spin), −1 the other way: the sign of
-    /// ω, or of V for a locked wheel (+1 when both are zero).
-    pub fn travel_direction(&self) -> f64 {
-        match self.wheel_speed_rad_per_s {
-            w if w != 0.0 => w.signum(),
-            _ if self.speed_m_per_s != 0.0 => self.speed_m_per_s.signum(),
-            _ => 1.0,
-        }
-    }
-
-    /// The inputs `dt` later when each changes at the rate given in `rates`.
-    pub fn after(&self, rates: &Inputs, dt: f64) -> Inputs {
-        let l = |a: f64, rate: f64| a + dt * rate;
-        Inputs {
-            load_n: l(self.load_n, rates.load_n),
-            inflation_pa: l(self.inflation_pa, rates.inflation_pa),
-            speed_m_per_s: l(self.speed_m_per_s, rates.speed_m_per_s),
-            wheel_speed_rad_per_s: l(self.wheel_speed_rad_per_s, rates.wheel_speed_rad_per_s),
-            brake_torque_nm: l(self.brake_torque_nm, rates.brake_torque_nm),
-            drive_torque_nm: l(self.drive_torque_nm, rates.drive_torque_nm),
-            road_scale: l(self.road_scale, rates.road_scale),
-        }
-    }
-
-    /// The same inputs for a prescribed wheel's tread: the torques act on the wheel only.
-    fn moves_the_tread_as(&self, other: &Inputs) -> bool {
-        let tread = |i: &Inputs| Inputs {
-            brake_torque_nm: 0.0,
-            drive_torque_nm: 0.0,
-            ..*i
-        };
-        tread(self) == tread(other)
-    }
-
-    /// The inputs a share `s` of the way from these to `other`, each linear in `s`.
-    pub fn lerp(&self, other: &Inputs, s: f64) -> Inputs {
-        let l = |a: f64, b: f64| a + s * (b - a);
-        Inputs {
-            load_n: l(self.load_n, other.load_n),
-            inflation_pa: l(self.inflation_pa, other.inflation_pa),
-            speed_m_per_s: l(self.speed_m_per_s, other.speed_m_per_s),
-            wheel_speed_rad_per_s: l(self.wheel_speed_rad_per_s, other.wheel_speed_rad_per_s),
-            brake_torque_nm: l(self.brake_torque_nm, other.brake_torque_nm),
-            drive_torque_nm: l(self.drive_torque_nm, other.drive_torque_nm),
-            road_scale: l(self.road_scale, other.road_scale),
-        }
-    }
-}
-
-/// The inputs over one advance of `dt`: held, or running linearly from `start` to `end`; the one
-/// place that tells the two apart.
-#[derive(Debug, Clone, Copy)]
-enum Schedule<'a> {
-    Held {
-        inputs: &'a Inputs,
-        contact: Contact,
-    },
-    Ramp {
-        start: &'a Inputs,
-        end: &'a Inputs,
-        dt: f64,
-    },
-}
-
-impl<'a> Schedule<'a> {
-    /// Fails where the contact at the start does not exist.
-    fn new(
-        p: &ModelParams,
-        dt: f64,
-        start: &'a Inputs,
-        end: &'a Inputs,
-    ) -> Result<Schedule<'a>, ContactError> {
-        Ok(if end == start {
-            Schedule::Held {
-                inputs: start,
-                contact: Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?,
-            }
-        } else {
-            Contact::new(&p.tire, p.pressure, start.load_n, start.inflation_pa)?;
-            Schedule::Ramp { start, end, dt }
-        })
-    }
-
-    fn is_ramp(&self) -> bool {
-        matches!(self, Schedule::Ramp { .. })
-    }
-
-    /// Whether the advance ends by bounding the tread afresh on the end's friction and contact
-    /// (a ramp's last substep took the friction where it started, and a ramp of the road ends on
-    /// the end's), which takes the outputs' summary anew.
-    fn bounds_at_end(&self) -> bool {
-        self.is_ramp()
-    }
-
-    /// The inputs `elapsed` into the advance.
-    fn inputs_at(&self, elapsed: f64) -> Inputs {
-        match *self {
-            Schedule::Held { inputs, .. } => *inputs,
-            Schedule::Ramp { start, end, dt } => start.lerp(end, elapsed / dt),
-        }
-    }
-
-    /// The inputs and their contact `elapsed` into the advance.
-    fn at(&self, p: &ModelParams, elapsed: f64) -> Result<(Inputs, Contact), ContactError> {
-        match *self {
-            Schedule::Held { inputs, contact } => Ok((*inputs, contact)),
-            Schedule::Ramp { .. } => {
-                let now = self.inputs_at(elapsed);
-                let contact = Contact::new(&p.tire, p.pressure, now.load_n, now.inflation_pa)?;
-                Ok((now, contact))
-            }
-        }
-    }
-
-    /// The inputs and their contact for a substep from `elapsed`: held ones, or a ramp's at the
-    /// substep's middle, which makes the substep second order (at its start, a prescribed spin
-    /// and the load lagged by half a substep: 1.4 % of μ·Fz at 40 m/s against the ramp in fine
-    /// pieces). `ramp_substep(inputs, contact)` is the substep the ramp's values at its start
-    /// give, which places that middle.
-    fn for_substep(
-        &self,
-        p: &ModelParams,
-        elapsed: f64,
-        ramp_substep: impl FnOnce(&Inputs, &Contact) -> f64,
-    ) -> Result<(Inputs, Contact), ContactError> {
-        match *self {
-            Schedule::Held { inputs, contact } => Ok((*inputs, contact)),
-            Schedule::Ramp { .. } => {
-                let (start, contact) = self.at(p, elapsed)?;
-                self.at(p, elapsed + 0.5 * ramp_substep(&start, &contact))
-            }
-        }
-    }
-
-    /// The longest substep or travel the inputs allow: a ramp's, MAX_RAMP_SUBSTEP_S, so that its
-    /// inputs at each substep's middle resolve it; held ones set none [s].
-    fn resolution(&self) -> f64 {
-        match self {
-            Schedule::Held { .. } => f64::INFINITY,
-            Schedule::Ramp { .. } => MAX_RAMP_SUBSTEP_S,
-        }
-    }
-
-    /// The contact of the end inputs.
-    fn contact_at_end(&self, p: &ModelParams) -> Result<Contact, ContactError> {
-        match *self {
-            Schedule::Held { contact, .. } => Ok(contact),
-            Schedule::Ramp { end, .. } => {
-                Contact::new(&p.tire, p.pressure, end.load_n, end.inflation_pa)
-            }
-        }
-    }
-}
+mod substep;
+pub use substep::Stepping;
 
 /// A contact beyond the model's validity limits, held at the limit (see [`Contact`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -591,12 +115,7 @@ impl StepReport {
 
 /// ω = V/re for the contact of these inputs: a wheel rolling free at speed V.
 pub fn free_rolling_spin(params: &ModelParams, inputs: &Inputs) -> Result<f64, ContactError> {
-    let c = Contact::new(
-        &params.tire,
-        params.pressure,
-        inputs.load_n,
-        inputs.inflation_pa,
-    )?;
+    let c = params.contact(inputs)?;
     Ok(inputs.speed_m_per_s / c.free_rolling_radius_m)
 }
 
@@ -695,8 +214,10 @@ pub struct ContactModel {
     inputs: Inputs,
     contact: Contact,
     /// Slots the tread crossed under `inputs` with a prescribed wheel: past N + 1, every element
-    /// entered under them (see [`Stepping::MultiSlot`]).
+    /// entered under them (the periodic substep, docs/stepping.md).
     held_slots: f64,
+    /// The unit's stepping, or a test's reference.
+    stepping: Stepping,
 }
 
 impl Clone for ContactModel {
@@ -709,6 +230,7 @@ impl Clone for ContactModel {
             inputs: self.inputs,
             contact: self.contact,
             held_slots: self.held_slots,
+            stepping: self.stepping,
         }
     }
 
@@ -721,6 +243,7 @@ impl Clone for ContactModel {
         self.inputs = source.inputs;
         self.contact = source.contact;
         self.held_slots = source.held_slots;
+        self.stepping = source.stepping;
     }
 }
 
@@ -779,12 +302,7 @@ impl ContactModel {
                 });
             }
         }
-        let contact = Contact::new(
-            &p.tire,
-            p.pressure,
-            state.inputs.load_n,
-            state.inputs.inflation_pa,
-        )?;
+        let contact = p.contact(&state.inputs)?;
         let mut tread = TreadState::from_parts(state.elements, state.phase);
         tread.refresh_nodes(&contact, p.kinematics, &p.tread_law());
         Ok(ContactModel {
@@ -795,6 +313,7 @@ impl ContactModel {
             inputs: state.inputs,
             contact,
             held_slots: state.held_slots,
+            stepping: Stepping::MultiSlot,
         })
     }
 
@@ -802,12 +321,7 @@ impl ContactModel {
         let params = params.on_road(initial);
         params.validate()?;
         initial.validate()?;
-        let contact = Contact::new(
-            &params.tire,
-            params.pressure,
-            initial.load_n,
-            initial.inflation_pa,
-        )?;
+        let contact = params.contact(initial)?;
         let direction = initial.travel_direction();
         let mut model = ContactModel {
             params,
@@ -817,6 +331,7 @@ impl ContactModel {
             inputs: *initial,
             contact,
             held_slots: 0.0,
+            stepping: Stepping::MultiSlot,
         };
         model
             .tread
@@ -825,6 +340,12 @@ impl ContactModel {
             model.settle();
         }
         Ok(model)
+    }
+
+    /// This model stepped by a reference scheme the tests compare the unit's with.
+    #[cfg(feature = "reference-steppers")]
+    pub fn with_stepping(self, stepping: Stepping) -> ContactModel {
+        ContactModel { stepping, ..self }
     }
 
     pub fn params(&self) -> &ModelParams {
@@ -872,312 +393,11 @@ impl ContactModel {
         self.advance_ramp_watching(dt, start, end, &SpinRange::UNBOUNDED)
     }
 
-    /// [`ContactModel::advance_ramp`], with the wheel spin watched against `spins` after every
-    /// substep: the report says when it left them ([`StepReport::left_spin_range`]). The spin
-    /// itself is not limited.
-    pub fn advance_ramp_watching(
-        &mut self,
-        dt: f64,
-        start: &Inputs,
-        end: &Inputs,
-        spins: &SpinRange,
-    ) -> Result<StepReport, ContactError> {
-        finite("dt", dt)?;
-        if dt <= 0.0 {
-            return Err(ContactError::OutOfRange {
-                quantity: "dt",
-                value: dt,
-                valid: "(0, inf)",
-            });
-        }
-        start.validate()?;
-        end.validate()?;
-        let p = self.params;
-        let schedule = Schedule::new(&p, dt, start, end)?;
-        let contact_end = schedule.contact_at_end(&p)?;
-        let mut report = StepReport::default();
-        let mut was_saturated = self.contact.is_saturated();
-        let mut spin_was_outside = !spins.contains(self.wheel_speed_rad_per_s);
-        let mut elapsed = 0.0;
-        // Slots crossed with the same held conditions (prescribed wheel): in this advance, and
-        // since the inputs last changed.
-        let periodic = !schedule.is_ramp() && p.wheel.mode == WheelMode::Prescribed;
-        let mut slots_crossed = 0.0;
-        let mut held_slots = if periodic && start.moves_the_tread_as(&self.inputs) {
-            self.held_slots
-        } else {
-            0.0
-        };
-        // The advance ends when less than a move is left. A step too short to move anything (its
-        // 1/dt would overflow: found by the fuzzer, a step of 1e-321 s gave NaN) only takes the
-        // end inputs; and the rest of a sum of substeps is rounding (1e-21 s after a slot boundary
-        // at 5 µs steps, 60 m/s), which as a substep made sliding tips stick again at random.
-        while dt - elapsed >= SHORTEST_MOVE_S {
-            let remaining = dt - elapsed;
-            let spin = |inputs: &Inputs| match p.wheel.mode {
-                WheelMode::Prescribed => inputs.wheel_speed_rad_per_s,
-                WheelMode::Integrated => self.wheel_speed_rad_per_s,
-            };
-            let slots_per_s = |contact: &Contact, omega: f64| {
-                if contact.is_loaded() {
-                    xi_rate(contact, omega.abs()) / self.tread.spacing()
-                } else {
-                    0.0
-                }
-            };
-            // An integrated wheel travels (see `travel`) where its tread may: not under the
-            // low-speed damping, whose rate depends on where the substeps cut the slots.
-            let travels = |speed_m_per_s: f64| {
-                p.stepping.travel_tread().filter(|_| {
-                    p.wheel.mode == WheelMode::Integrated && p.damping.at(speed_m_per_s) == 0.0
-                })
-            };
-            let longest_travel = remaining.min(MAX_TRAVEL_S).min(schedule.resolution());
-            // The longest substep other than a travel: the step's rest, the wheel's bound and the
-            // ramp's resolution.
-            let longest_substep = |contact: &Contact| {
-                remaining
-                    .min(self.max_substep(contact))
-                    .min(schedule.resolution())
-            };
-            let (inputs, contact) = schedule.for_substep(&p, elapsed, |start, contact| {
-                if travels(start.speed_m_per_s).is_some() && contact.is_loaded() {
-                    return longest_travel;
-                }
-                let (substep, _) = self
-                    .tread
-                    .slot_substep(longest_substep(contact), slots_per_s(contact, spin(start)));
-                substep
-            })?;
-            let omega = spin(&inputs);
-            let slots_per_s = slots_per_s(&contact, omega);
-            let longest = longest_substep(&contact);
-            self.orient(omega);
-            report.note(&contact, &mut was_saturated);
-            let speed = self.direction * inputs.speed_m_per_s;
-            let on_road = p.on_road(&inputs);
-            let law = on_road.tread_law();
-            let substep;
-            // What the substep leaves, when its move takes the quadrature on the way.
-            let mut swept: Option<TreadSummary> = None;
-            // The spin a travel left, the wheel moved with it.
-            let mut travelled: Option<f64> = None;
-            if !contact.is_loaded() {
-                self.tread.unload();
-                substep = longest;
-            } else if slots_per_s * MIN_TRANSIT_S > self.tread.len() as f64 {
-                // The tread crosses the contact (N slots) within MIN_TRANSIT_S: it is steady
-                // already. (This read N·rate·MIN_TRANSIT_S > 1 before, which took N = 100 as
-                // steady above 12 m/s and lost its transient: found by the speed issue's
-                // benchmarks, where N = 100 cost less at 30 m/s than at 10.)
-                substep = longest;
-                self.tread.march_steady(
-                    &contact,
-                    p.kinematics,
-                    &law,
-                    speed,
-                    self.direction * omega,
-                    slots_per_s,
-                );
-            } else if periodic
-                && p.stepping == Stepping::MultiSlot
-                && held_slots > (self.tread.len() + 1) as f64
-                && slots_per_s > 0.0
-                && p.damping.at(inputs.speed_m_per_s) == 0.0
-            {
-                // Every element entered under these held conditions: the tread is the steady
-                // march moved on to the end phase, at the cost of one march (cached) and one
-                // sweep whatever the step and the speed. (Not under the low-speed damping: its
-                // rate depends on where the steps cut the slots, by up to 0.35 % of μ·Fz at
-                // 1.5 m/s, and a slot takes longer than a step there anyway.)
-                substep = remaining;
-                let phase_end = (self.tread.phase() + remaining * slots_per_s).fract();
-                self.tread.steady_moved_to(
-                    &contact,
-                    p.kinematics,
-                    &law,
-                    Sweep {
-                        dt: phase_end / slots_per_s,
-                        phase_end,
-                        speed_m_per_s: speed,
-                        omega_rad_per_s: self.direction * omega,
-                        damping_s: 0.0,
-                    },
-                    slots_per_s,
-                );
-            } else if let Some((travel_s, spin)) = travels(inputs.speed_m_per_s)
-                .and_then(|tread| self.travel(&contact, &inputs, &law, longest_travel, tread))
-            {
-                substep = travel_s;
-                travelled = Some(spin);
-            } else if periodic
-                && slots_crossed > (self.tread.len() + 1) as f64
-                && (dt - elapsed) * slots_per_s >= 2.0
-            {
-                // Held conditions for more than a transit: every element entered under them, so
-                // the tread repeats itself slot after slot. Skip the whole slots left but one:
-                // the state is the same after them (a step of seconds at 300 m/s would
-                // otherwise take millions of substeps: found by the fuzzer).
-                let whole = ((dt - elapsed) * slots_per_s - 1.0).floor();
-                substep = whole / slots_per_s;
-            } else {
-                let (dt_sub, phase_end) = self.tread.slot_substep(longest, slots_per_s);
-                substep = dt_sub;
-                let sweep = Sweep {
-                    dt: dt_sub,
-                    phase_end,
-                    speed_m_per_s: speed,
-                    omega_rad_per_s: self.direction * omega,
-                    damping_s: p.damping.at(inputs.speed_m_per_s),
-                };
-                // Only an integrated wheel reads the summary of a substep; a prescribed one's
-                // outputs read the last, unless the end takes it anew.
-                let read = p.wheel.mode == WheelMode::Integrated
-                    || (!schedule.bounds_at_end() && dt - (elapsed + dt_sub) < SHORTEST_MOVE_S);
-                if read {
-                    swept = Some(self.tread.sweep(&contact, p.kinematics, &law, sweep));
-                } else {
-                    self.tread
-                        .sweep_unsummarized(&contact, p.kinematics, &law, sweep);
-                }
-            }
-            // Only an integrated wheel needs the force inside the step.
-            self.wheel_speed_rad_per_s = match (p.wheel.mode, travelled) {
-                (WheelMode::Prescribed, _) => omega,
-                (WheelMode::Integrated, Some(spin)) => spin,
-                (WheelMode::Integrated, None) => {
-                    let summary =
-                        swept.unwrap_or_else(|| self.tread.summary(law.stiffness_n_per_m3));
-                    let force = self.direction * summary.integrals.force_n(contact.load_n);
-                    wheel::spin(
-                        omega,
-                        -force * contact.loaded_radius_m + inputs.drive_torque_nm,
-                        inputs.brake_torque_nm,
-                        p.wheel.inertia_kg_m2,
-                        substep,
-                    )
-                }
-            };
-            report.note_spin(self.wheel_speed_rad_per_s, spins, &mut spin_was_outside);
-            self.contact = contact;
-            elapsed += substep;
-            slots_crossed += substep * slots_per_s;
-            held_slots += substep * slots_per_s;
-        }
-        // Leave the contact (and its nodes) as the end inputs define it, so that the state is
-        // a function of what `state()` saves.
-        report.note(&contact_end, &mut was_saturated);
-        self.params = p.on_road(end);
-        self.contact = contact_end;
-        self.tread
-            .refresh_nodes(&contact_end, p.kinematics, &self.params.tread_law());
-        if schedule.bounds_at_end() {
-            self.tread.bound_to(&self.params.tread_law());
-        }
-        self.inputs = *end;
-        self.held_slots = if periodic { held_slots } else { 0.0 };
-        if p.wheel.mode == WheelMode::Prescribed {
-            self.wheel_speed_rad_per_s = end.wheel_speed_rad_per_s;
-        }
-        report.note_spin(self.wheel_speed_rad_per_s, spins, &mut spin_was_outside);
-        Ok(report)
-    }
-
-    /// One travel of an integrated wheel under inputs held over it (a ramp's at the travel's
-    /// middle), of `dt` or less: the tread moves at
-    /// the mean spin the wheel's trapezoid predicts, J·Δω = dt·(−h·(Fx0 + Fx1)/2 + Td − Tb), with
-    /// Fx1's dependence on that mean implicit: the sticking tread's deformation falls by h·δω·dt
-    /// (its torsional stiffness), which makes the torsional mode stable at any travel. Returns
-    /// the travel's length and the spin at its end, or `None`, having moved nothing, where the
-    /// spin is not forward over it (at or near lock, a reversal: slot by slot there).
-    fn travel(
-        &mut self,
-        contact: &Contact,
-        inputs: &Inputs,
-        law: &TreadLaw,
-        dt: f64,
-        tread: TravelTread,
-    ) -> Option<(f64, f64)> {
-        let h = contact.loaded_radius_m;
-        let kx = law.stiffness_n_per_m3;
-        // The tread on this contact first (a remap when the load changed), then its force.
-        self.tread
-            .refresh_nodes(contact, self.params.kinematics, law);
-        let start = self.tread.summary(kx);
-        let fx_start = self.direction * start.integrals.force_n(contact.load_n);
-        // ∂Fx1/∂ω̄ [N·s/rad]: Fx = −Fz·∫τ/∫p, and a stuck tip's τ falls by Kx·h·δω̄·dt.
-        let per_stress = if start.integrals.pressure_n_per_m > 0.0 {
-            contact.load_n / start.integrals.pressure_n_per_m
-        } else {
-            0.0
-        };
-        let stiffness = per_stress * kx * h * start.stuck_width_m * dt;
-        // Fx̄ = (Fx0 + Fx1)/2 moves by stiffness/4 per unit Δω: an added inertia.
-        let inertia = self.params.wheel.inertia_kg_m2 + 0.25 * dt * h * stiffness;
-        let omega_start = self.wheel_speed_rad_per_s;
-        let spin = |mean_force: f64, shift: f64| {
-            wheel::spin(
-                omega_start,
-                -(mean_force - shift) * h + inputs.drive_torque_nm,
-                inputs.brake_torque_nm,
-                inertia,
-                dt,
-            )
-        };
-        let predicted = spin(fx_start, 0.0);
-        let travel_omega = self.direction * 0.5 * (omega_start + predicted);
-        let slots_per_s = xi_rate(contact, travel_omega) / self.tread.spacing();
-        if !(travel_omega > 0.0 && slots_per_s.is_finite() && omega_start * predicted > 0.0) {
-            return None;
-        }
-        let travel = Travel {
-            dt,
-            slots_per_s,
-            speed_m_per_s: self.direction * inputs.speed_m_per_s,
-            omega_rad_per_s: travel_omega,
-        };
-        let kinematics = self.params.kinematics;
-        let end = match tread {
-            TravelTread::InOneUpdate => self.tread.travel(contact, kinematics, law, travel),
-            TravelTread::SlotBySlot => self
-                .tread
-                .travel_slot_by_slot(contact, kinematics, law, travel),
-        };
-        let fx_end = self.direction * end.integrals.force_n(contact.load_n);
-        // The trapezoid's mean force, corrected to first order for the spin the wheel ends at
-        // rather than the predicted one.
-        let shift = 0.25 * stiffness * (predicted - omega_start);
-        Some((dt, spin(0.5 * (fx_start + fx_end), shift)))
-    }
-
     /// Picks the travel frame for this spin; a reversal mirrors the tread state.
     fn orient(&mut self, omega: f64) {
         if omega != 0.0 && omega.signum() != self.direction {
             self.tread.mirror();
             self.direction = omega.signum();
-        }
-    }
-
-    /// The longest substep the wheel allows (element moves are limited to one slot anyway, and a
-    /// ramp sets its own, [`Schedule::resolution`]): an integrated wheel's torsional mode on the
-    /// sticking tread needs SUBSTEPS_PER_RADIAN substeps per radian to stay stable.
-    fn max_substep(&self, contact: &Contact) -> f64 {
-        let p = &self.params;
-        match (p.wheel.mode, contact.is_loaded()) {
-            (WheelMode::Prescribed, _) => f64::INFINITY,
-            (WheelMode::Integrated, true) => {
-                // Wheel inertia on the sticking tread's torsional spring Kx·wc·lc·h².
-                let h = contact.loaded_radius_m;
-                let stiffness = p.tread_stiffness_n_per_m3
-                    * contact.width_m
-                    * 2.0
-                    * contact.half_length_m
-                    * h
-                    * h;
-                let natural = (stiffness / p.wheel.inertia_kg_m2).sqrt();
-                1.0 / (SUBSTEPS_PER_RADIAN * natural)
-            }
-            _ => MAX_SUBSTEP_S,
         }
     }
 
@@ -1198,9 +418,7 @@ impl ContactModel {
         const LONGEST_SLOT_S: f64 = 1e9;
         if slots_per_s * LONGEST_SLOT_S > 1.0 {
             // The march holds the spin, so an integrated wheel's steady state is the prescribed
-            // wheel's at the same spin. (It used to march with the wheel's torsional substep: a
-            // crawling wheel's slot of minutes took millions of them, the fuzzer's
-            // state_payload timeout.)
+            // wheel's at the same spin, at the cost of one march however slow the wheel crawls.
             self.tread
                 .march_steady(&contact, p.kinematics, &law, speed, omega, slots_per_s);
         } else {
@@ -1331,6 +549,7 @@ impl ContactModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::wheel::WheelMode;
 
     #[test]
     fn an_integrated_wheel_starts_from_the_steady_state_a_prescribed_one_has_at_its_spin() {

@@ -103,8 +103,8 @@ impl Interval {
 /// tip exactly (V·dt minus its base's travel), and its values where the substep starts and ends,
 /// between which the drag of Eq. 19 runs linearly. A drag taken constant per substep would jump
 /// at every substep's end, and the sliding speed and μ with it: where a sliding tip is near
-/// sticking again, the jump decided whether it did, and so where communication steps cut the
-/// slots moved Fx by up to 0.9 % of μ·Fz.
+/// sticking again, the jump would decide whether it did, and so where communication steps cut
+/// the slots would move Fx.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Slip {
     pub travel_m: f64,
@@ -164,9 +164,7 @@ impl TreadElement {
     /// holds up to the static limit μ(0)·p; a sliding one up to μ(Vs)·p, with Vs from Eq. 19
     /// relaxing toward the ground's drag along the slide. Where the trial stays within that
     /// bound the element sticks again, so a tip never slides against the drag.
-    /// Always inlined: it is the inner loop of every sweep, and left to itself the compiler
-    /// stopped inlining it once the steady march called it from a simpler loop (16 % more
-    /// instructions per step).
+    /// Always inlined: it is the inner loop of every sweep, the steady march and the travel.
     #[inline(always)]
     pub fn step(&mut self, slip: Slip, interval: Interval, pressure_pa: f64, law: &TreadLaw) {
         // Adhesion (Eq. 13 in differential form): de/dt = Vslip.
@@ -533,7 +531,7 @@ impl TreadState {
             e.slide_direction = -e.slide_direction;
         }
         // 1 − θ rounds to 1 for θ below half an ulp of 1: the phase must stay below 1, or the
-        // next substep would last zero seconds (found by the fuzzer: a NaN spin).
+        // next substep would last zero seconds (and give a NaN spin).
         const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
         self.phase = if self.phase > 0.0 {
             (1.0 - self.phase).min(BELOW_ONE)
@@ -755,13 +753,9 @@ impl TreadState {
             return false;
         }
         let phase_start = self.phase;
-        let moved = sweep.phase_end - phase_start;
         let interval = Interval::new(sweep.dt);
-        let kx = law.stiffness_n_per_m3;
-        let static_limit = law.friction.static_limit();
         let base_speed = kinematics.base_speed_law(contact, sweep.omega_rad_per_s);
         let centre_travel = sweep.speed_m_per_s * sweep.dt;
-        let n = self.elements.len();
         for (m, node) in self.moves.iter_mut().zip(self.nodes_m.windows(2)) {
             let x_start = Self::between(node, phase_start);
             let x_end = Self::between(node, sweep.phase_end);
@@ -794,36 +788,44 @@ impl TreadState {
             element.damping_stress_pa = 0.0;
         }
         if damped {
-            for j in 0..n {
-                let before = self.scratch[j];
-                let behind = self.scratch.get(j + 1);
-                let element = &mut self.elements[j];
-                // The field's rate is taken only where the tread sticks on both sides: across a
-                // stick/slip boundary the difference is no rate, and it would reverse the stress.
-                if element.is_sliding()
-                    || before.is_sliding()
-                    || behind.is_some_and(|e| e.is_sliding())
-                {
-                    continue;
-                }
-                element.damping_stress_pa = if sweep.dt < MIN_RATE_SUBSTEP_S {
-                    // Positions differ by rounding only: no rate to take, the stress stays.
-                    before.damping_stress_pa
-                } else {
-                    // The deformation field where element j ends, before this substep: between
-                    // the old j and the old j + 1 (the material moves toward the trailing edge).
-                    let old = before.deformation_m;
-                    let behind = behind.map_or(old, |e| e.deformation_m);
-                    let field_before = old + moved * (behind - old);
-                    let rate = (element.deformation_m - field_before) * interval.per_dt;
-                    let elastic = kx * element.deformation_m;
-                    let limit = static_limit * self.moves[j].pressure_pa;
-                    // Within the friction limit: the damper cannot make the tip slide.
-                    (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
-                };
-            }
+            self.damp(law, sweep, phase_start, interval);
         }
         true
+    }
+
+    /// The low-speed damping stress of a sweep's stuck elements (see [`Sweep::damping_s`]), from
+    /// the elements before it (in `scratch`) and after it, the phase having moved from
+    /// `phase_start`.
+    fn damp(&mut self, law: &TreadLaw, sweep: Sweep, phase_start: f64, interval: Interval) {
+        let moved = sweep.phase_end - phase_start;
+        let kx = law.stiffness_n_per_m3;
+        let static_limit = law.friction.static_limit();
+        for j in 0..self.elements.len() {
+            let before = self.scratch[j];
+            let behind = self.scratch.get(j + 1);
+            let element = &mut self.elements[j];
+            // The field's rate is taken only where the tread sticks on both sides: across a
+            // stick/slip boundary the difference is no rate, and it would reverse the stress.
+            if element.is_sliding() || before.is_sliding() || behind.is_some_and(|e| e.is_sliding())
+            {
+                continue;
+            }
+            element.damping_stress_pa = if sweep.dt < MIN_RATE_SUBSTEP_S {
+                // Positions differ by rounding only: no rate to take, the stress stays.
+                before.damping_stress_pa
+            } else {
+                // The deformation field where element j ends, before this substep: between
+                // the old j and the old j + 1 (the material moves toward the trailing edge).
+                let old = before.deformation_m;
+                let behind = behind.map_or(old, |e| e.deformation_m);
+                let field_before = old + moved * (behind - old);
+                let rate = (element.deformation_m - field_before) * interval.per_dt;
+                let elastic = kx * element.deformation_m;
+                let limit = static_limit * self.moves[j].pressure_pa;
+                // Within the friction limit: the damper cannot make the tip slide.
+                (elastic + kx * sweep.damping_s * rate).clamp(-limit, limit) - elastic
+            };
+        }
     }
 
     /// The summary of where the last moves took the elements, before the slot rule: ending on a
@@ -874,6 +876,14 @@ impl TreadState {
         self.elements.copy_within(0..n - entered, entered);
         self.elements[..entered].fill(TreadElement::default());
         self.phase = phase_end;
+    }
+
+    /// Where a move of `dt` at `slots_per_s` (≥ 0) takes the phase: (the whole slots it crosses,
+    /// the phase it ends at).
+    pub fn phase_after(&self, dt: f64, slots_per_s: f64) -> (f64, f64) {
+        let reached = self.phase + dt * slots_per_s;
+        let whole = reached.floor();
+        (whole, reached - whole)
     }
 
     /// A slot-by-slot substep of `longest` at most: to the next slot boundary (phase 1) if it
