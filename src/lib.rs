@@ -5,8 +5,4 @@
 //! - `fmi`: the FMU around it; its `ffi` module is the only unsafe code.
 
 pub mod fmi;
-// The physics docs write units in brackets, [m] or [N/m³], which rustdoc takes for links;
-// until they are escaped there (and its links to private items resolved), the checks are off
-// for that module alone.
-#[allow(rustdoc::broken_intra_doc_links, rustdoc::private_intra_doc_links)]
 pub mod physics;

@@ -13,21 +13,21 @@ pub enum FrictionLaw {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrictionParams {
     pub law: FrictionLaw,
-    /// μ0, static coefficient [1].
+    /// μ0, static coefficient (1).
     pub static_coefficient: f64,
-    /// μmin, floor of the linear law [1].
+    /// μmin, floor of the linear law (1).
     pub minimum_coefficient: f64,
-    /// μk, high-speed limit of the exponential law [1].
+    /// μk, high-speed limit of the exponential law (1).
     pub kinetic_coefficient: f64,
-    /// β of Eq. 15 and 19 [s/m].
+    /// β of Eq. 15 and 19 (s/m).
     pub speed_decay_s_per_m: f64,
-    /// vS of the exponential law [m/s].
+    /// vS of the exponential law (m/s).
     pub stribeck_speed_m_per_s: f64,
     /// Road condition: multiplies the whole law (1 dry, about 0.6 wet, 0.2 snow). In use,
     /// also the contact-pressure factor of [`FrictionParams::pressure_factor`].
     pub road_scale: f64,
-    /// kp: the law is multiplied by 1/(1 + kp·pm), pm the contact's mean pressure, so that
-    /// friction falls as the pressure rises, as rubber's does (not in the paper; 0: off) [1/Pa].
+    /// kp (1/Pa): the law is multiplied by 1/(1 + kp·pm), pm the contact's mean pressure, so
+    /// that friction falls as the pressure rises, as rubber's does (not in the paper; 0: off).
     pub pressure_sensitivity_per_pa: f64,
 }
 

@@ -7,19 +7,19 @@ use super::pressure::{PressureProfile, PressureShape};
 /// Constants of one tire, SI units.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TireParams {
-    /// R0, free radius [m].
+    /// R0, free radius (m).
     pub free_radius_m: f64,
-    /// wc, contact width, taken constant [m].
+    /// wc, contact width, taken constant (m).
     pub contact_width_m: f64,
-    /// C1 of Eq. 2 [m²/N].
+    /// C1 of Eq. 2 (m²/N).
     pub deflection_c1_m2_per_n: f64,
-    /// C2 of Eq. 2 [m·Pa/N = 1/m].
+    /// C2 of Eq. 2 (m·Pa/N = 1/m).
     pub deflection_c2_per_m: f64,
-    /// po, carcass structural rigidity [Pa].
+    /// po, carcass structural rigidity (Pa).
     pub carcass_rigidity_pa: f64,
-    /// A of Eq. 4 [1].
+    /// A of Eq. 4 (1).
     pub length_coeff_a: f64,
-    /// B of Eq. 4 [1/m].
+    /// B of Eq. 4 (1/m).
     pub length_coeff_b_per_m: f64,
     /// Which law gives the free rolling radius re.
     pub rolling_radius: RollingRadiusLaw,
@@ -44,15 +44,15 @@ pub enum RollingRadiusLaw {
 /// without centrifugal growth: Q_RE0 = 1, Q_V1 = 0).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EffectiveRadius {
-    /// BREFF [1].
+    /// BREFF (1).
     pub breff: f64,
-    /// DREFF [1].
+    /// DREFF (1).
     pub dreff: f64,
-    /// FREFF [1].
+    /// FREFF (1).
     pub freff: f64,
-    /// FNOMIN, nominal load [N].
+    /// FNOMIN, nominal load (N).
     pub nominal_load_n: f64,
-    /// Cz, MF's vertical stiffness (VERTICAL_STIFFNESS) [N/m].
+    /// Cz, MF's vertical stiffness (VERTICAL_STIFFNESS) (N/m).
     pub vertical_stiffness_n_per_m: f64,
 }
 
@@ -71,12 +71,12 @@ impl Default for EffectiveRadius {
 }
 
 impl EffectiveRadius {
-    /// ρFz0 = FNOMIN/Cz, the nominal deflection [m].
+    /// ρFz0 = FNOMIN/Cz, the nominal deflection (m).
     pub fn nominal_deflection_m(&self) -> f64 {
         self.nominal_load_n / self.vertical_stiffness_n_per_m
     }
 
-    /// re at a deflection dR for a free radius R0 [m].
+    /// re at a deflection dR for a free radius R0 (m).
     pub fn radius_m(&self, free_radius_m: f64, deflection_m: f64) -> f64 {
         let rho0 = self.nominal_deflection_m();
         let d = deflection_m / rho0;
@@ -104,7 +104,7 @@ impl Default for TireParams {
 /// Below this deflection Eq. 3 is replaced by a power law (the paper's data start near 20 mm).
 pub const LIGHT_LOAD_JOIN_DEFLECTION_M: f64 = 0.015;
 
-/// Below this contact length there is no contact [m].
+/// Below this contact length there is no contact (m).
 pub const MIN_CONTACT_LENGTH_M: f64 = 1e-9;
 
 /// The model's validity limit on the deflection, as a share of R0. Beyond about 0.3·R0 a
@@ -214,22 +214,22 @@ impl TireParams {
 /// Everything about the contact that depends only on Fz and pa, not on the motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact {
-    /// Fz actually carried (≥ 0) [N].
+    /// Fz actually carried (N), ≥ 0.
     pub load_n: f64,
-    /// dR in use, at most the validity limit [m].
+    /// dR in use, at most the validity limit (m).
     pub deflection_m: f64,
     /// dR that Eq. 2 gives for this load: above `deflection_m` when the contact is held at
-    /// the validity limit [m].
+    /// the validity limit (m).
     pub demanded_deflection_m: f64,
-    /// h = R0 − dR, axle to road (Eq. 9) [m].
+    /// h = R0 − dR (Eq. 9), axle to road (m).
     pub loaded_radius_m: f64,
-    /// lc from Eq. 3 (or its light-load continuation) [m].
+    /// lc (m) from Eq. 3, or its light-load continuation.
     pub geometric_length_m: f64,
-    /// Half-length of the loaded zone, a (a' ≥ a for the limited pressure) [m].
+    /// Half-length of the loaded zone, a (m); a' ≥ a for the limited pressure.
     pub half_length_m: f64,
-    /// re, free rolling radius: a / atan(a/h), or MF's law (see [`RollingRadiusLaw`]) [m].
+    /// re, free rolling radius (m): a / atan(a/h), or MF's law (see [`RollingRadiusLaw`]).
     pub free_rolling_radius_m: f64,
-    /// wc [m].
+    /// wc (m).
     pub width_m: f64,
     /// The pressure distribution over [−a, a].
     pub pressure: PressureProfile,

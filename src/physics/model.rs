@@ -16,9 +16,9 @@ pub use substep::Stepping;
 /// A contact beyond the model's validity limits, held at the limit (see [`Contact`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Excursion {
-    /// The deflection Eq. 2 asks for: the largest in the step [m].
+    /// The deflection Eq. 2 asks for: the largest in the step (m).
     pub demanded_deflection_m: f64,
-    /// The deflection the geometry is held at [m].
+    /// The deflection the geometry is held at (m).
     pub limit_m: f64,
 }
 
@@ -49,7 +49,7 @@ impl SpinRange {
         (self.min_rad_per_s..=self.max_rad_per_s).contains(&spin_rad_per_s)
     }
 
-    /// How far a spin is outside the range, 0 inside [rad/s].
+    /// How far a spin is outside the range, 0 inside (rad/s).
     fn overshoot(&self, spin_rad_per_s: f64) -> f64 {
         (self.min_rad_per_s - spin_rad_per_s)
             .max(spin_rad_per_s - self.max_rad_per_s)
@@ -60,7 +60,7 @@ impl SpinRange {
 /// A wheel spin that left the range the step was watched against. The spin is not limited.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpinExcursion {
-    /// The spin farthest outside the range in the step [rad/s].
+    /// The spin farthest outside the range in the step (rad/s).
     pub spin_rad_per_s: f64,
 }
 
@@ -131,7 +131,7 @@ pub enum Start {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactReport {
     /// Fx, road on tire; when braking it opposes the travel: negative braking forward,
-    /// positive braking in reverse [N].
+    /// positive braking in reverse (N).
     pub longitudinal_force_n: f64,
     /// |Fx|/Fz, 0 without contact.
     pub friction_coefficient: f64,
@@ -147,12 +147,12 @@ pub struct ContactReport {
     pub loaded_radius_m: f64,
     pub free_rolling_radius_m: f64,
     pub peak_pressure_pa: f64,
-    /// x of point C, where sliding starts; the trailing edge when nothing slides [m].
+    /// x of point C, where sliding starts; the trailing edge when nothing slides (m).
     pub breakaway_x_m: f64,
     /// Share of the contact length that sticks.
     pub adhesion_fraction: f64,
     pub max_sliding_speed_m_per_s: f64,
-    /// wc·∫τ·|Vs| dx [W].
+    /// wc·∫τ·|Vs| dx (W).
     pub friction_power_w: f64,
 }
 
@@ -160,13 +160,13 @@ pub struct ContactReport {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ProfilePoint {
     pub pressure_pa: f64,
-    /// V − V1(x) [m/s].
+    /// V − V1(x) (m/s).
     pub slip_speed_m_per_s: f64,
-    /// Vs, 0 where the tread sticks [m/s].
+    /// Vs, 0 where the tread sticks (m/s).
     pub sliding_speed_m_per_s: f64,
     /// μ(Vs) available there.
     pub available_mu: f64,
-    /// τ [Pa].
+    /// τ (Pa).
     pub stress_pa: f64,
 }
 
@@ -428,7 +428,7 @@ impl ContactModel {
         self.held_slots = f64::MAX;
     }
 
-    /// Fx now [N].
+    /// Fx now (N).
     pub fn longitudinal_force_n(&self) -> f64 {
         self.direction
             * self

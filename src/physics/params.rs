@@ -13,7 +13,7 @@ use super::wheel::WheelParams;
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModelParams {
     pub tire: TireParams,
-    /// Kx, longitudinal tread stiffness per unit contact area [N/m³].
+    /// Kx, longitudinal tread stiffness per unit contact area (N/m³).
     pub tread_stiffness_n_per_m3: f64,
     /// N, tread elements in the contact (fixed at construction).
     pub element_count: usize,
@@ -31,9 +31,9 @@ pub struct ModelParams {
 /// low-speed damping.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LowSpeedDamping {
-    /// T in τ = Kx·(e + T·∂e/∂t) [s]; 0 switches it off.
+    /// T in τ = Kx·(e + T·∂e/∂t) (s); 0 switches it off.
     pub time_s: f64,
-    /// Full below, cosine fade to zero at this wheel-centre speed [m/s].
+    /// Full below, cosine fade to zero at this wheel-centre speed (m/s).
     pub fade_speed_m_per_s: f64,
 }
 
@@ -61,7 +61,7 @@ impl LowSpeedDamping {
 
 /// Default N: close to a 10× finer solution in the Table 6 case (the README gives how close).
 pub const DEFAULT_ELEMENT_COUNT: usize = 40;
-/// Pressure limit of the limited shape when it is chosen without one [Pa].
+/// Pressure limit of the limited shape when it is chosen without one (Pa).
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
 
 impl Default for ModelParams {
@@ -235,17 +235,17 @@ impl ModelParams {
 /// What the unit is driven with over a step (all zero by `Default`).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
-    /// Fz, vertical load; ≤ 0 is a wheel off the ground [N].
+    /// Fz, vertical load; ≤ 0 is a wheel off the ground (N).
     pub load_n: f64,
-    /// pa, inflation pressure [Pa].
+    /// pa, inflation pressure (Pa).
     pub inflation_pa: f64,
-    /// V, wheel-centre speed, ISO 8855 x [m/s].
+    /// V, wheel-centre speed, ISO 8855 x (m/s).
     pub speed_m_per_s: f64,
-    /// ω, wheel spin, > 0 rolling forward [rad/s].
+    /// ω, wheel spin, > 0 rolling forward (rad/s).
     pub wheel_speed_rad_per_s: f64,
-    /// Tb ≥ 0, brake torque magnitude [N·m].
+    /// Tb ≥ 0, brake torque magnitude (N·m).
     pub brake_torque_nm: f64,
-    /// Td, drive torque on the wheel, signed, > 0 drives forward [N·m].
+    /// Td, drive torque on the wheel, signed, > 0 drives forward (N·m).
     pub drive_torque_nm: f64,
     /// Road friction: multiplies the friction law (1 dry). The model copies it into its
     /// [`FrictionParams::road_scale`] at every substep.

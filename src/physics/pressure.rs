@@ -13,11 +13,11 @@ pub enum PressureShape {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PressureProfile {
     pub half_length_m: f64,
-    /// Vertex of the underlying parabola [Pa].
+    /// Vertex of the underlying parabola (Pa).
     pub parabola_peak_pa: f64,
-    /// Plateau level; infinite for the plain parabola [Pa].
+    /// Plateau level; infinite for the plain parabola (Pa).
     pub limit_pa: f64,
-    /// peak/a², so that p(x) costs no division (it is the sweep's inner loop) [Pa/m²].
+    /// peak/a², so that p(x) costs no division (it is the sweep's inner loop) (Pa/m²).
     curvature_pa_per_m2: f64,
 }
 

@@ -15,7 +15,7 @@ use super::tread::{Interval, Slip, TreadElement, TreadLaw};
 pub struct SteadyTotals {
     pub longitudinal_force_n: f64,
     pub friction_coefficient: f64,
-    /// x of point C; the trailing edge when nothing slides [m].
+    /// x of point C; the trailing edge when nothing slides (m).
     pub breakaway_x_m: f64,
     pub adhesion_fraction: f64,
     pub max_sliding_speed_m_per_s: f64,

@@ -12,7 +12,7 @@ pub enum WheelMode {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WheelParams {
     pub mode: WheelMode,
-    /// J, spin inertia of wheel and brake [kg·m²].
+    /// J, spin inertia of wheel and brake (kg·m²).
     pub inertia_kg_m2: f64,
 }
 

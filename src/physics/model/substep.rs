@@ -10,23 +10,23 @@ use crate::physics::params::{Inputs, ModelParams};
 use crate::physics::tread::{Sweep, Travel, TreadLaw, TreadSummary, SHORTEST_MOVE_S};
 use crate::physics::wheel::{self, WheelMode};
 
-/// Longest substep of an integrated wheel off the ground [s]. On the ground its torsional mode
+/// Longest substep of an integrated wheel off the ground (s). On the ground its torsional mode
 /// sets the bound (SUBSTEPS_PER_RADIAN).
 const MAX_SUBSTEP_S: f64 = 1e-4;
 /// Longest substep of ramped inputs, and longest travel of an integrated wheel within a ramp
-/// [s]: a ramp's substep takes its inputs at its middle, and this resolves the ramp as finely as
+/// (s): a ramp's substep takes its inputs at its middle, and this resolves the ramp as finely as
 /// the tests against the ramp in 50 pieces ask (tests/stepping.rs, docs/stepping.md).
 const MAX_RAMP_SUBSTEP_S: f64 = 2.5e-4;
-/// The longest travel of an integrated wheel [s]: its trapezoid takes Fx linear in time over it.
+/// The longest travel of an integrated wheel (s): its trapezoid takes Fx linear in time over it.
 const MAX_TRAVEL_S: f64 = 1e-3;
 /// Fewer substeps than this per torsional period of wheel on tread spring (integrated mode).
 const SUBSTEPS_PER_RADIAN: f64 = 5.0;
-/// A contact crossed faster than this is taken as quasi-steady within the substep [s].
+/// A contact crossed faster than this is taken as quasi-steady within the substep (s).
 const MIN_TRANSIT_S: f64 = 1e-6;
 
 /// How [`ContactModel::advance_ramp`] moves the tread. The unit steps with `MultiSlot` only; the
 /// others are references the tests compare it with, built with the `reference-steppers`
-/// feature (a model takes one with [`ContactModel::with_stepping`]) and never saved in a state.
+/// feature (a model takes one with `ContactModel::with_stepping`) and never saved in a state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Stepping {
     /// Elements cross several slots per update, so that a step's cost does not grow with the
@@ -87,7 +87,7 @@ enum Substep {
     Sweep { phase_end: f64, summarize: bool },
 }
 
-/// A substep's kind and length [s].
+/// A substep's kind and length (s).
 #[derive(Debug, Clone, Copy)]
 struct Plan {
     substep: Substep,
@@ -187,9 +187,9 @@ impl Advance<'_> {
 struct Conditions {
     inputs: Inputs,
     contact: Contact,
-    /// The wheel spin over the substep, physical sign [rad/s].
+    /// The wheel spin over the substep, physical sign (rad/s).
     omega: f64,
-    /// How fast the elements cross the slots (0 without contact) [1/s].
+    /// How fast the elements cross the slots (1/s), 0 without contact.
     slots_per_s: f64,
 }
 
@@ -392,7 +392,7 @@ impl ContactModel {
         )
     }
 
-    /// The longest substep the wheel allows [s]: an integrated wheel's torsional mode on the
+    /// The longest substep the wheel allows (s): an integrated wheel's torsional mode on the
     /// sticking tread needs SUBSTEPS_PER_RADIAN substeps per radian to stay stable.
     #[inline]
     fn torsional_bound(&self, contact: &Contact) -> f64 {
@@ -515,7 +515,7 @@ impl ContactModel {
             .refresh_nodes(contact, self.params.kinematics, law);
         let start = self.tread.summary(kx);
         let fx_start = self.direction * start.integrals.force_n(contact.load_n);
-        // ∂Fx1/∂ω̄ [N·s/rad]: Fx = −Fz·∫τ/∫p, and a stuck tip's τ falls by Kx·h·δω̄·dt.
+        // ∂Fx1/∂ω̄ (N·s/rad): Fx = −Fz·∫τ/∫p, and a stuck tip's τ falls by Kx·h·δω̄·dt.
         let per_stress = if start.integrals.pressure_n_per_m > 0.0 {
             contact.load_n / start.integrals.pressure_n_per_m
         } else {

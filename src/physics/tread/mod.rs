@@ -16,25 +16,25 @@ pub use travel::Travel;
 /// One element's state.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TreadElement {
-    /// e, tip displacement relative to the base, positive rearward [m]; τ = Kx·e.
+    /// e, tip displacement relative to the base, positive rearward (m); τ = Kx·e.
     pub deformation_m: f64,
-    /// |Vs| while sliding [m/s].
+    /// |Vs| while sliding (m/s).
     pub sliding_speed_m_per_s: f64,
     /// 0 while stuck; while sliding, the sign of the deformation it slides with.
     pub slide_direction: f64,
-    /// Low-speed damping stress on top of Kx·e while stuck [Pa] (see [`Sweep::damping_s`]).
+    /// Low-speed damping stress on top of Kx·e while stuck (Pa) (see [`Sweep::damping_s`]).
     pub damping_stress_pa: f64,
 }
 
 /// What an element needs to know about the tread and the road.
 #[derive(Debug, Clone, Copy)]
 pub struct TreadLaw<'a> {
-    /// Kx [N/m³].
+    /// Kx (N/m³).
     pub stiffness_n_per_m3: f64,
     pub friction: &'a FrictionParams,
-    /// μ(0)/Kx: the largest stuck deformation per Pa of pressure [m/Pa].
+    /// μ(0)/Kx: the largest stuck deformation per Pa of pressure (m/Pa).
     stick_limit_m_per_pa: f64,
-    /// 1/Kx, so that the element loop multiplies [m³/N].
+    /// 1/Kx, so that the element loop multiplies (m³/N).
     compliance_m3_per_n: f64,
 }
 
@@ -146,12 +146,12 @@ impl TreadElement {
         self.slide_direction != 0.0
     }
 
-    /// τ: the elastic stress plus the damping stress [Pa].
+    /// τ: the elastic stress plus the damping stress (Pa).
     pub fn stress_pa(&self, kx: f64) -> f64 {
         kx * self.deformation_m + self.damping_stress_pa
     }
 
-    /// Signed sliding speed, in the direction of the deformation [m/s].
+    /// Signed sliding speed, in the direction of the deformation (m/s).
     pub fn sliding_velocity(&self) -> f64 {
         self.slide_direction * self.sliding_speed_m_per_s
     }
@@ -246,10 +246,10 @@ impl TreadElement {
 }
 
 /// A substep shorter than this moves the tread by rounding noise only: the damping takes no
-/// rate from it [s].
+/// rate from it (s).
 const MIN_RATE_SUBSTEP_S: f64 = 1e-9;
 
-/// A move shorter than this moves no element, only the phase [s]: over it a tip travels by
+/// A move shorter than this moves no element, only the phase (s): over it a tip travels by
 /// rounding noise (under 1e-10 m), and a sliding tip that sits on its friction bound would stick
 /// again or not as that noise fell.
 pub const SHORTEST_MOVE_S: f64 = 1e-12;
@@ -305,7 +305,7 @@ impl PartialEq for TreadState {
     }
 }
 
-/// ∫τ dx and ∫p dx over the contact with the elements' quadrature [N/m].
+/// ∫τ dx and ∫p dx over the contact with the elements' quadrature (N/m).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Integrals {
     pub stress_n_per_m: f64,
@@ -336,10 +336,10 @@ impl Integrals {
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct TreadSummary {
     pub integrals: Integrals,
-    /// Quadrature width of the elements that stick, and of all [m].
+    /// Quadrature width of the elements that stick, and of all (m).
     pub stuck_width_m: f64,
     pub total_width_m: f64,
-    /// ∫|τ·Vs| dx [W/m].
+    /// ∫|τ·Vs| dx (W/m).
     pub friction_power_w_per_m: f64,
     pub max_sliding_speed_m_per_s: f64,
     /// The stuck element nearest the trailing edge.
@@ -380,8 +380,8 @@ impl Trapezoid {
         Trapezoid { x_before_m: x_m }
     }
 
-    /// The weight of the point at `x_m`, whose successor is at `x_next_m` (the trailing edge
-    /// after the last point) [m].
+    /// The weight (m) of the point at `x_m`, whose successor is at `x_next_m` (the trailing
+    /// edge after the last point).
     #[inline(always)]
     fn weight(&mut self, x_m: f64, x_next_m: f64) -> f64 {
         let weight = 0.5 * (self.x_before_m - x_next_m);
@@ -404,11 +404,11 @@ pub struct Bracket {
 pub struct Sweep {
     pub dt: f64,
     pub phase_end: f64,
-    /// Travel-frame wheel-centre speed V [m/s].
+    /// Travel-frame wheel-centre speed V (m/s).
     pub speed_m_per_s: f64,
-    /// Travel-frame wheel spin ω ≥ 0 [rad/s].
+    /// Travel-frame wheel spin ω ≥ 0 (rad/s).
     pub omega_rad_per_s: f64,
-    /// T of the low-speed damping stress Kx·T·∂e/∂t at a fixed place in the contact [s]; 0
+    /// T of the low-speed damping stress Kx·T·∂e/∂t at a fixed place in the contact (s); 0
     /// for none. The rate is Eulerian, so it vanishes in the steady state.
     pub damping_s: f64,
 }
@@ -901,7 +901,7 @@ impl TreadState {
         }
     }
 
-    /// The [`Trapezoid`]'s weights over where the elements are: calls `each(j, x_j, w_j)`.
+    /// The `Trapezoid`'s weights over where the elements are: calls `each(j, x_j, w_j)`.
     #[inline]
     pub fn for_each_weight(&self, each: impl FnMut(usize, f64, f64)) {
         Self::weights(&self.nodes_m, self.phase, each);

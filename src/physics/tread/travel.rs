@@ -13,13 +13,13 @@ use crate::physics::pressure::PressureProfile;
 /// [`TreadState::travel`].
 #[derive(Debug, Clone, Copy)]
 pub struct Travel {
-    /// How long it lasts (≥ SHORTEST_MOVE_S) [s].
+    /// How long it lasts (s), ≥ SHORTEST_MOVE_S.
     pub dt: f64,
-    /// How fast the bases cross the slots (> 0) [1/s].
+    /// How fast the bases cross the slots (1/s), > 0.
     pub slots_per_s: f64,
-    /// Travel-frame wheel-centre speed V [m/s].
+    /// Travel-frame wheel-centre speed V (m/s).
     pub speed_m_per_s: f64,
-    /// Travel-frame wheel spin ω > 0 over the move, the one that gives `slots_per_s` [rad/s].
+    /// Travel-frame wheel spin ω > 0 over the move, the one that gives `slots_per_s` (rad/s).
     pub omega_rad_per_s: f64,
 }
 
@@ -48,15 +48,15 @@ const SLIDE_MEMORY_RELAXATIONS: f64 = 4.0;
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct NodeWork {
     pressure_pa: f64,
-    /// V − V1 [m/s].
+    /// V − V1 (m/s).
     slip_m_per_s: f64,
-    /// A stuck tip's travel over the slot that ends here [m].
+    /// A stuck tip's travel over the slot that ends here (m).
     slot_travel_m: f64,
-    /// The static limit of a stuck tip's deformation here [m].
+    /// The static limit of a stuck tip's deformation here (m).
     stick_limit_m: f64,
     /// A slot's length in Eq. 19's relaxation times at this pressure.
     slot_relaxations: f64,
-    /// A sliding tip's friction bound here, its sliding speed taken as the drag [m].
+    /// A sliding tip's friction bound here, its sliding speed taken as the drag (m).
     slide_bound_m: f64,
     /// The first node from here on where a tip on its slide bound may stop sliding over the slot
     /// after it (see [`TreadState::travel`]); N if none.
@@ -67,18 +67,18 @@ impl TreadState {
     /// Moves the tread `travel.dt` on under held conditions as the slot-by-slot sweeps would at a
     /// held spin, at a cost that does not grow with the slots crossed.
     ///
-    /// - The node work ([`TreadState::fill_node_work`]): what each node of the contact gives
+    /// - The node work (`TreadState::fill_node_work`): what each node of the contact gives
     ///   every element that passes it, taken once.
     /// - Elements that entered on the way all followed one path from the leading edge, a slot a
     ///   sweep: one element is marched along it, and each takes its state at its entry's node,
-    ///   moved on by the last part slot ([`Course::march_entered`]).
-    /// - An old element moves along its [`Piece`]s. While it sticks it moves exactly, node by
+    ///   moved on by the last part slot (`Course::march_entered`).
+    /// - An old element moves along its `Piece`s. While it sticks it moves exactly, node by
     ///   node at the cost of an addition and the stick limit's test there (the sweeps' own
-    ///   arithmetic), and from a breakaway it steps ([`Path::stuck_run`]). One that slides
+    ///   arithmetic), and from a breakaway it steps (`Path::stuck_run`). One that slides
     ///   forgets where its sliding speed started within a few relaxation times β·p/Kx of Eq. 19:
     ///   it takes its path's last SLIDE_MEMORY_RELAXATIONS of them slot by slot and what comes
     ///   before in one update, where V − V1 keeps one sign over the contact and it keeps sliding
-    ///   at every node on the way; elsewhere it may stick again: slot by slot ([`Path::slide`]).
+    ///   at every node on the way; elsewhere it may stick again: slot by slot (`Path::slide`).
     ///
     /// Returns the summary of where the elements end.
     pub fn travel(
@@ -215,7 +215,7 @@ struct Course<'a> {
     law: &'a TreadLaw<'a>,
     pressure: &'a PressureProfile,
     base_speed: BaseSpeed,
-    /// Travel-frame wheel-centre speed V [m/s].
+    /// Travel-frame wheel-centre speed V (m/s).
     speed: f64,
     /// A whole slot, the rest of the slot the travel starts in, and the part it ends in.
     slot: Interval,
@@ -339,7 +339,7 @@ impl<'a> Path<'a> {
         }
     }
 
-    /// A stuck tip's travel over piece `k` [m], and its stick limit where the piece ends [m].
+    /// A stuck tip's travel over piece `k` (m), and its stick limit where the piece ends (m).
     #[inline(always)]
     fn stuck_move(&self, k: usize) -> (f64, f64) {
         let (c, j) = (self.course, self.j);
