@@ -108,6 +108,53 @@ pub fn frame(payload: &[u8]) -> Vec<u8> {
 
 /// Checks everything before building anything; the reason names what is wrong.
 pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+    let wire: Wire =
+        postcard::from_bytes(payload(bytes)?).map_err(|e| format!("undecodable payload: {e}"))?;
+    let state = MachineState::from_bit(wire.state)
+        .ok_or_else(|| format!("unknown machine state {}", wire.state))?;
+    wire.settings
+        .check_all()
+        .map_err(|e| format!("inconsistent settings: {e}"))?;
+    check_times_and_rates(&wire)?;
+    check_model_against_settings(&wire)?;
+    let model = wire
+        .model
+        .map(ContactModel::from_state)
+        .transpose()
+        .map_err(|e| format!("inconsistent contact state: {e}"))?;
+    Ok(Snapshot {
+        state,
+        settings: wire.settings,
+        time_s: wire.time_s,
+        stop_time_s: wire.stop_time_s,
+        input_rates: wire.input_rates,
+        model,
+    })
+}
+
+/// The payload of a serialized state, once its header, length and CRC-32 are checked.
+fn payload(bytes: &[u8]) -> Result<&[u8], String> {
+    let declared = check_header(bytes)?;
+    let expected_total = (HEADER_LEN as u64)
+        .checked_add(declared)
+        .and_then(|n| n.checked_add(4));
+    if expected_total != Some(bytes.len() as u64) {
+        return Err(format!(
+            "length mismatch: the header announces {declared} payload bytes, the buffer has {}",
+            bytes.len()
+        ));
+    }
+    let (body, crc) = bytes.split_at(bytes.len() - 4);
+    let stored = u32::from_le_bytes(crc.try_into().expect("4 bytes"));
+    if crc32fast::hash(body) != stored {
+        return Err("checksum mismatch: the state is corrupted".into());
+    }
+    Ok(&body[HEADER_LEN..])
+}
+
+/// The payload length the header announces, once the buffer holds a header and the header's
+/// magic, format version and GUID are this FMU's.
+fn check_header(bytes: &[u8]) -> Result<u64, String> {
     if bytes.len() < HEADER_LEN + 4 {
         return Err(format!(
             "{} bytes is shorter than any BrakeContact state ({} bytes at least)",
@@ -131,28 +178,13 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
             String::from_utf8_lossy(guid)
         ));
     }
-    let declared = u64::from_le_bytes(bytes[46..54].try_into().expect("8 bytes"));
-    let expected_total = (HEADER_LEN as u64)
-        .checked_add(declared)
-        .and_then(|n| n.checked_add(4));
-    if expected_total != Some(bytes.len() as u64) {
-        return Err(format!(
-            "length mismatch: the header announces {declared} payload bytes, the buffer has {}",
-            bytes.len()
-        ));
-    }
-    let (body, crc) = bytes.split_at(bytes.len() - 4);
-    let stored = u32::from_le_bytes(crc.try_into().expect("4 bytes"));
-    if crc32fast::hash(body) != stored {
-        return Err("checksum mismatch: the state is corrupted".into());
-    }
-    let wire: Wire = postcard::from_bytes(&body[HEADER_LEN..])
-        .map_err(|e| format!("undecodable payload: {e}"))?;
-    let state = MachineState::from_bit(wire.state)
-        .ok_or_else(|| format!("unknown machine state {}", wire.state))?;
-    wire.settings
-        .check_all()
-        .map_err(|e| format!("inconsistent settings: {e}"))?;
+    Ok(u64::from_le_bytes(
+        bytes[46..54].try_into().expect("8 bytes"),
+    ))
+}
+
+/// The time, the stop time and the input derivatives are finite.
+fn check_times_and_rates(wire: &Wire) -> Result<(), String> {
     let finite = |x: f64| x.is_finite();
     let rates = wire.input_rates;
     let rate_values = [
@@ -170,35 +202,27 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     {
         return Err("inconsistent state: a time or an input derivative is not finite".into());
     }
-    // The model is made from the settings: its parameters must be theirs, and its inputs
-    // (those of the last step) within the declared ranges too. Both are checked before the
-    // model is built, so that it is built from declared values only.
-    if let Some(m) = &wire.model {
-        let settings = wire.settings;
-        let expected = settings.model_params();
-        if m.params.on_road(&settings.inputs) != expected.on_road(&settings.inputs) {
-            return Err(
-                "inconsistent state: the contact model's parameters are not the settings'".into(),
-            );
-        }
-        let mut last = settings;
-        last.inputs = m.inputs;
-        last.check_all()
-            .map_err(|e| format!("inconsistent contact state: {e}"))?;
+    Ok(())
+}
+
+/// The model is made from the settings: its parameters must be theirs, and its inputs (those
+/// of the last step) within the declared ranges too. Both are checked before the model is
+/// built, so that it is built from declared values only.
+fn check_model_against_settings(wire: &Wire) -> Result<(), String> {
+    let Some(m) = &wire.model else {
+        return Ok(());
+    };
+    let settings = wire.settings;
+    let expected = settings.model_params();
+    if m.params.on_road(&settings.inputs) != expected.on_road(&settings.inputs) {
+        return Err(
+            "inconsistent state: the contact model's parameters are not the settings'".into(),
+        );
     }
-    let model = wire
-        .model
-        .map(ContactModel::from_state)
-        .transpose()
-        .map_err(|e| format!("inconsistent contact state: {e}"))?;
-    Ok(Snapshot {
-        state,
-        settings: wire.settings,
-        time_s: wire.time_s,
-        stop_time_s: wire.stop_time_s,
-        input_rates: wire.input_rates,
-        model,
-    })
+    let mut last = settings;
+    last.inputs = m.inputs;
+    last.check_all()
+        .map_err(|e| format!("inconsistent contact state: {e}"))
 }
 
 #[cfg(test)]
