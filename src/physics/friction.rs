@@ -1,4 +1,5 @@
-//! Friction against sliding speed (Eq. 15 and the exponential law; docs/model.md, The tread element).
+//! Friction against sliding speed (Eq. 15 and the exponential law; docs/model.md, The tread
+//! element).
 
 use super::math;
 

@@ -52,7 +52,7 @@ pub struct EffectiveRadius {
     pub freff: f64,
     /// FNOMIN, nominal load (N).
     pub nominal_load_n: f64,
-    /// Cz, MF's vertical stiffness (VERTICAL_STIFFNESS) (N/m).
+    /// Cz (N/m), MF's vertical stiffness (VERTICAL_STIFFNESS).
     pub vertical_stiffness_n_per_m: f64,
 }
 

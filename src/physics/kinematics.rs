@@ -18,7 +18,8 @@ pub enum Kinematics {
 
 impl Kinematics {
     /// Base-point x at the `count + 1` equally spaced ξ nodes from +1 down to −1.
-    /// The rigid rotation uses tan(φ − δ) = (tan φ − tan δ)/(1 + tan φ·tan δ) to avoid a tan per node.
+    /// The rigid rotation uses tan(φ − δ) = (tan φ − tan δ)/(1 + tan φ·tan δ) to avoid a tan per
+    /// node.
     pub fn fill_nodes(self, contact: &Contact, nodes: &mut [f64]) {
         let count = nodes.len() - 1;
         let a = contact.half_length_m;

@@ -428,7 +428,7 @@ impl ContactModel {
         self.held_slots = f64::MAX;
     }
 
-    /// Fx now (N).
+    /// Fx of the current state (N).
     pub fn longitudinal_force_n(&self) -> f64 {
         self.direction
             * self
@@ -556,7 +556,7 @@ mod tests {
         let prescribed = ModelParams::default();
         let mut integrated = prescribed;
         integrated.wheel.mode = WheelMode::Integrated;
-        // Table 6, and the fuzzer's crawl (a slot of minutes on a contact at the limit).
+        // Table 6, and a crawl: a slot of minutes on a contact at the limit.
         let table6 = Inputs::table6(&prescribed.tire);
         let crawl = Inputs {
             inflation_pa: 0.2877,

@@ -65,7 +65,8 @@ pub const DEFAULT_ELEMENT_COUNT: usize = 40;
 pub const DEFAULT_PRESSURE_LIMIT_PA: f64 = 5e5;
 
 impl Default for ModelParams {
-    /// The paper's Table 6 example on the 145 R 13, Kx as docs/model.md, The choices the paper leaves open, sets it.
+    /// The paper's Table 6 example on the 145 R 13, Kx as docs/model.md, The choices the paper
+    /// leaves open, sets it.
     fn default() -> Self {
         ModelParams {
             tire: TireParams::default(),
@@ -107,7 +108,8 @@ pub(crate) fn non_negative(quantity: &'static str, value: f64) -> Result<(), Con
 }
 
 impl ModelParams {
-    /// Checks that every constant means something and that the geometry exists (docs/model.md, Geometry).
+    /// Checks that every constant means something and that the geometry exists (docs/model.md,
+    /// Geometry).
     pub fn validate(&self) -> Result<(), ContactError> {
         let t = &self.tire;
         positive("tire.R0", t.free_radius_m)?;

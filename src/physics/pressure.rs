@@ -5,7 +5,8 @@
 pub enum PressureShape {
     /// p = pmax·(1 − x²/a²), pmax = 3·Fz/(2·lc·wc) (Eq. 17–18).
     Parabolic,
-    /// The parabola clipped at a limit, lengthened so that it still carries Fz (docs/model.md, Pressure).
+    /// The parabola clipped at a limit, lengthened so that it still carries Fz (docs/model.md,
+    /// Pressure).
     Limited { limit_pa: f64 },
 }
 
@@ -17,7 +18,7 @@ pub struct PressureProfile {
     pub parabola_peak_pa: f64,
     /// Plateau level; infinite for the plain parabola (Pa).
     pub limit_pa: f64,
-    /// peak/a², so that p(x) costs no division (it is the sweep's inner loop) (Pa/m²).
+    /// peak/a² (Pa/m²), so that p(x) costs no division: it is the sweep's inner loop.
     curvature_pa_per_m2: f64,
 }
 

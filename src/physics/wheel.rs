@@ -1,5 +1,5 @@
-//! Wheel spin (docs/model.md, The wheel): J·dω/dt = −Fx·h + Td − Tb·sgn(ω), the brake a Coulomb torque;
-//! `tire_torque_nm` below is −Fx·h + Td, everything on the wheel but the brake.
+//! Wheel spin (docs/model.md, The wheel): J·dω/dt = −Fx·h + Td − Tb·sgn(ω), the brake a Coulomb
+//! torque; `tire_torque_nm` below is −Fx·h + Td, everything on the wheel but the brake.
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum WheelMode {

@@ -22,7 +22,7 @@ pub struct TreadElement {
     pub sliding_speed_m_per_s: f64,
     /// 0 while stuck; while sliding, the sign of the deformation it slides with.
     pub slide_direction: f64,
-    /// Low-speed damping stress on top of Kx·e while stuck (Pa) (see [`Sweep::damping_s`]).
+    /// Low-speed damping stress (Pa) on top of Kx·e while stuck (see [`Sweep::damping_s`]).
     pub damping_stress_pa: f64,
 }
 
@@ -159,8 +159,8 @@ impl TreadElement {
     /// One substep of `dt` with slip speed Vslip = V − V1 (averaged over it) and the pressure
     /// at its end.
     ///
-    /// A return mapping (docs/model.md, The tread element): the stuck update comes first, and the element
-    /// slides only where that trial deformation exceeds what friction can hold. A stuck tip
+    /// A return mapping (docs/model.md, The tread element): the stuck update comes first, and the
+    /// element slides only where that trial deformation exceeds what friction can hold. A stuck tip
     /// holds up to the static limit μ(0)·p; a sliding one up to μ(Vs)·p, with Vs from Eq. 19
     /// relaxing toward the ground's drag along the slide. Where the trial stays within that
     /// bound the element sticks again, so a tip never slides against the drag.
@@ -541,10 +541,10 @@ impl TreadState {
     }
 
     /// Recomputes the node positions when the contact changed, and moves the tread onto the
-    /// new contact by physical position (docs/model.md, The tread element): a slot keeps the deformation that the
-    /// tread had at its x, slots beyond the old contact get fresh tread, and tread beyond the
-    /// new contact is unloaded. Then every stress is bounded by the new pressure: this is the
-    /// one place where the contact under the tread changes.
+    /// new contact by physical position (docs/model.md, The tread element): a slot keeps the
+    /// deformation that the tread had at its x, slots beyond the old contact get fresh tread, and
+    /// tread beyond the new contact is unloaded. Then every stress is bounded by the new
+    /// pressure: this is the one place where the contact under the tread changes.
     pub fn refresh_nodes(&mut self, contact: &Contact, kinematics: Kinematics, law: &TreadLaw) {
         if self.nodes_for == Some((*contact, kinematics)) {
             return;
