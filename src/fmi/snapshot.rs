@@ -19,8 +19,8 @@ use super::state::MachineState;
 use crate::physics::{ContactModel, Inputs};
 
 pub const MAGIC: &[u8; 4] = b"BCST";
-/// 5: ModelParams carries no stepping (the unit has one); states of version 4 and before are
-/// refused.
+/// The version of the layout and its payload; a state of any other version is refused, the
+/// reason naming both.
 pub const FORMAT_VERSION: u32 = 5;
 const HEADER_LEN: usize = 4 + 4 + 38 + 8;
 
@@ -229,8 +229,8 @@ fn check_model_against_settings(wire: &Wire) -> Result<(), String> {
 mod tests {
     use super::*;
 
-    /// A state of the formats before (version 4: ModelParams with a stepping; 3: before
-    /// friction.pressureSensitivity) is refused, and the reason names both versions.
+    /// A state of an older format version (3 or 4) is refused, and the reason names both
+    /// versions.
     #[test]
     fn older_formats_are_refused_with_the_reason() {
         for old in [3u32, 4] {
