@@ -77,11 +77,30 @@ pub fn fmi3_variables(md: &ModelDescription) -> Result<Vec<Fmi3Variable<'_>>, Ve
         .iter()
         .filter(|a| a.array)
         .flat_map(check_array)
+        .chain(
+            md.model_variables
+                .variables
+                .iter()
+                .filter_map(unsupported_type),
+        )
         .collect();
     if errors.is_empty() {
         Ok(variables)
     } else {
         Err(errors)
+    }
+}
+
+/// The FMI 3.0 unit carries Real, Integer, Enumeration and Boolean variables only (its
+/// exports and its check know no others).
+fn unsupported_type(v: &ScalarVariable) -> Option<String> {
+    match v.base_type() {
+        Ok((BaseType::String, _)) => Some(format!(
+            "{:?} is a String variable: the FMI 3.0 unit has no String variables (fmi3GetString and fmi3SetString refuse every value reference)",
+            v.name
+        )),
+        Ok((BaseType::Real | BaseType::Integer | BaseType::Enumeration | BaseType::Boolean, _))
+        | Err(_) => None,
     }
 }
 
@@ -601,8 +620,12 @@ fn check_fmi3_variable(
         (Some(s), Some(i)) => s.split_whitespace().nth(i - 1).map(String::from),
         (s, _) => s.clone(),
     };
+    // Numbers compare as numbers ("1" = "1.0"), anything else ("true") as text.
     let same_number = |x: &Option<String>, y: &Option<String>| match (x, y) {
-        (Some(x), Some(y)) => x.parse::<f64>().ok() == y.parse::<f64>().ok() || x == y,
+        (Some(x), Some(y)) => match (x.parse::<f64>(), y.parse::<f64>()) {
+            (Ok(x), Ok(y)) => x == y,
+            _ => x == y,
+        },
         (None, None) => true,
         _ => false,
     };

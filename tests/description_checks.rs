@@ -295,6 +295,12 @@ fn the_fmi3_check_finds_what_the_generator_could_get_wrong() {
         r#"name="time" valueReference="1""#,
         "value reference 1 used twice",
     );
+    // Boolean starts are text: a flipped one is a difference, not two equal non-numbers.
+    expect(
+        r#"name="init.steady" valueReference="200" description="Start in the steady state of the initial inputs (else undeformed)" causality="parameter" variability="fixed" initial="exact" start="true""#,
+        r#"name="init.steady" valueReference="200" description="Start in the steady state of the initial inputs (else undeformed)" causality="parameter" variability="fixed" initial="exact" start="false""#,
+        r#""init.steady" has another start"#,
+    );
     expect(
         r#"hasEventMode="false""#,
         r#"hasEventMode="true""#,
@@ -318,6 +324,22 @@ fn array_elements_must_run_on_from_the_first() {
         errors
             .iter()
             .any(|e| e.contains(r#""contact.x[2]" has value reference 1999, expected 1001"#)),
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn a_string_variable_is_refused_for_the_fmi3_unit_by_name() {
+    let xml =
+        real_description().replacen(r#"<Boolean start="true"/>"#, r#"<String start="yes"/>"#, 1);
+    let md = check_description(&xml).unwrap_or_else(|e| panic!("{e:?}"));
+    let errors = build_script::fmi3::fmi3_variables(&md)
+        .err()
+        .unwrap_or_default();
+    assert!(
+        errors.iter().any(|e| e.contains(
+            r#""init.steady" is a String variable: the FMI 3.0 unit has no String variables"#
+        )),
         "{errors:?}"
     );
 }
