@@ -147,6 +147,15 @@ fn instantiate_refuses_bad_arguments() {
         .err()
         .expect("empty name → NULL");
     assert!(log.text().contains("instanceName"), "{}", log.text());
+    let log = Instance::with_guid(&api, " \t\n", &guid())
+        .err()
+        .expect("a name of whitespace only → NULL");
+    assert!(
+        log.text()
+            .contains(r#"instanceName " \t\n" is empty or only whitespace"#),
+        "{}",
+        log.text()
+    );
     let name = CString::new("x").unwrap();
     let g = CString::new(guid()).unwrap();
     unsafe {
@@ -366,6 +375,59 @@ fn the_logger_gets_percent_signs_intact_and_a_category() {
             ERROR
         )
     };
+}
+
+/// The lines one call logs, by category.
+fn categories_logged(i: &Instance, call: impl FnOnce() -> c_int) -> (c_int, Vec<String>) {
+    i.log.clear();
+    let status = call();
+    let lines = i.log.lines.lock().unwrap();
+    (status, lines.iter().map(|(_, c, _)| c.clone()).collect())
+}
+
+/// FMI 2.0 scopes fmi2SetDebugLogging to debug logging: whatever it switches, the reason for
+/// an fmi2Error still reaches the importer, and logEvents follows the switches.
+#[test]
+fn fmi2_debug_logging_switches_debug_categories_and_errors_are_always_reported() {
+    let api = Api::load();
+    let i = Instance::new(&api, "debug logging");
+    let set = |on: c_int, names: &[&str]| {
+        let names: Vec<CString> = names.iter().map(|n| CString::new(*n).unwrap()).collect();
+        let pointers: Vec<*const std::ffi::c_char> = names.iter().map(|n| n.as_ptr()).collect();
+        let list = if pointers.is_empty() {
+            null()
+        } else {
+            pointers.as_ptr()
+        };
+        assert_eq!(
+            unsafe { (api.fmi2SetDebugLogging)(i.c, on, pointers.len(), list) },
+            OK
+        );
+    };
+    let refused_step = || {
+        categories_logged(&i, || {
+            let status = i.step(0.0, 100.0);
+            unsafe { (api.fmi2Reset)(i.c) };
+            i.initialize(None);
+            status
+        })
+    };
+    i.initialize(None);
+    set(1, &["logEvents"]);
+    let (status, categories) = refused_step();
+    assert_eq!(status, ERROR);
+    assert!(
+        categories.iter().any(|c| c == "logStatusError"),
+        "{categories:?}"
+    );
+    assert!(
+        categories.iter().any(|c| c == "logEvents"),
+        "{categories:?}"
+    );
+    set(0, &[]);
+    let (status, categories) = refused_step();
+    assert_eq!(status, ERROR);
+    assert_eq!(categories, ["logStatusError"], "errors only, no events");
 }
 
 #[test]

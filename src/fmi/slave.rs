@@ -7,7 +7,7 @@ use super::description::{
 };
 use super::settings::{self, Settings};
 use super::snapshot::Snapshot;
-use super::state::MachineState;
+use super::state::{MachineState, Standard};
 use super::status::{Category, Failure, FmiResult, Status};
 use crate::physics::geometry::MAX_DEFLECTION_RATIO;
 use crate::physics::{
@@ -24,26 +24,42 @@ pub trait LogSink {
     fn emit(&self, function: &str, status: Status, category: Category, message: &str);
 }
 
-/// Which messages pass (fmi2Instantiate's loggingOn, fmi2SetDebugLogging).
+/// Which log categories are switched on: Instantiate's loggingOn and SetDebugLogging set
+/// the switches the same way in both standards; which messages the switches hold back differs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LogFilter {
-    debug_logging: bool,
-    enabled: [bool; 5],
+    standard: Standard,
+    on: [bool; Category::ALL.len()],
 }
 
 impl LogFilter {
+    /// At instantiation the status categories are on and loggingOn sets the debug ones.
+    fn new(standard: Standard, logging_on: bool) -> LogFilter {
+        LogFilter {
+            standard,
+            on: Category::ALL.map(|c| c.is_status() || logging_on),
+        }
+    }
+
+    /// SetDebugLogging: each listed category is switched to `logging_on`, the others keep
+    /// their switch; no categories switches all.
+    fn switch(&mut self, logging_on: bool, categories: &[Category]) {
+        if categories.is_empty() {
+            self.on = [logging_on; Category::ALL.len()];
+        }
+        for c in categories {
+            self.on[c.index()] = logging_on;
+        }
+    }
+
     fn passes(&self, category: Category) -> bool {
-        let index = Category::ALL
-            .iter()
-            .position(|c| *c == category)
-            .unwrap_or(0);
-        let selected = self.enabled[index] || self.enabled[4];
-        match category {
-            // Errors always reach the importer unless debug logging explicitly deselected them.
-            Category::StatusError | Category::StatusFatal | Category::StatusWarning => {
-                !self.debug_logging || selected
-            }
-            Category::Events | Category::All => self.debug_logging && selected,
+        let on = self.on[category.index()] || self.on[Category::All.index()];
+        match self.standard {
+            // FMI 2.0 scopes loggingOn and fmi2SetDebugLogging to debug logging: the reports
+            // of a status (warning, error, fatal) always reach the importer.
+            Standard::Fmi2 => on || category.is_status(),
+            // FMI 3.0: the FMU logs only the categories that are on.
+            Standard::Fmi3 => on,
         }
     }
 }
@@ -138,16 +154,12 @@ pub const MAX_STEP_S: f64 = 10.0;
 const TIME_TOLERANCE: f64 = 1e-9;
 
 impl Slave {
-    /// A new instance, made by the export `instantiate` (fmi2Instantiate or
-    /// fmi3InstantiateCoSimulation).
-    pub fn new(sink: Box<dyn LogSink>, logging_on: bool, instantiate: &'static str) -> Slave {
+    /// A new instance of one standard, made by its Instantiate export.
+    pub fn new(sink: Box<dyn LogSink>, logging_on: bool, standard: Standard) -> Slave {
         Slave {
             sink,
-            calling: instantiate,
-            filter: LogFilter {
-                debug_logging: logging_on,
-                enabled: [true; 5],
-            },
+            calling: standard.instantiate(),
+            filter: LogFilter::new(standard, logging_on),
             core: Snapshot::at_start(),
             outputs: None,
             rollback: None,
@@ -183,22 +195,20 @@ impl Slave {
         );
     }
 
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult {
-        let mut enabled = [categories.is_empty(); 5];
-        for name in categories {
-            match Category::from_name(name) {
-                Some(c) => enabled[Category::ALL.iter().position(|x| *x == c).unwrap_or(4)] = true,
-                None => {
-                    return Err(Failure::error(format!(
+    /// SetDebugLogging of either standard; an unknown category fails the call and switches
+    /// nothing.
+    pub fn set_debug_logging(&mut self, logging_on: bool, names: &[String]) -> FmiResult {
+        let categories = names
+            .iter()
+            .map(|name| {
+                Category::from_name(name).ok_or_else(|| {
+                    Failure::error(format!(
                         "unknown log category {name:?}; the categories are {LOG_CATEGORIES:?}"
-                    )))
-                }
-            }
-        }
-        self.filter = LogFilter {
-            debug_logging: logging_on,
-            enabled,
-        };
+                    ))
+                })
+            })
+            .collect::<FmiResult<Vec<Category>>>()?;
+        self.filter.switch(logging_on, &categories);
         Ok(Status::Ok)
     }
 
@@ -334,7 +344,7 @@ impl Slave {
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
+            let info = real_variable(*vr).ok_or_else(|| Failure::unknown_reference("Real", *vr))?;
             *value = match info.variable {
                 RealVariable::Output(output) => self.output(output)?,
                 _ => self
@@ -349,8 +359,8 @@ impl Slave {
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let info =
-                integer_variable(*vr).ok_or_else(|| unknown("Integer or Enumeration", *vr))?;
+            let info = integer_variable(*vr)
+                .ok_or_else(|| Failure::unknown_reference("Integer or Enumeration", *vr))?;
             *value = self.core.settings.integer(info.variable);
         }
         Ok(Status::Ok)
@@ -358,7 +368,8 @@ impl Slave {
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> FmiResult {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let info = boolean_variable(*vr).ok_or_else(|| unknown("Boolean", *vr))?;
+            let info =
+                boolean_variable(*vr).ok_or_else(|| Failure::unknown_reference("Boolean", *vr))?;
             *value = self.core.settings.boolean(info.variable);
         }
         Ok(Status::Ok)
@@ -438,7 +449,7 @@ impl Slave {
         }
         let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
-            let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
+            let info = real_variable(*vr).ok_or_else(|| Failure::unknown_reference("Real", *vr))?;
             self.check_settable(info)?;
             Self::check_value(info, *value)?;
             *candidate
@@ -483,7 +494,7 @@ impl Slave {
     ) -> FmiResult {
         let mut rates = self.core.input_rates;
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
-            let info = real_variable(*vr).ok_or_else(|| unknown("Real", *vr))?;
+            let info = real_variable(*vr).ok_or_else(|| Failure::unknown_reference("Real", *vr))?;
             let slot = rate_slot(&mut rates, info.variable).ok_or_else(|| {
                 Failure::error(format!("{} is not a continuous input", info.name))
             })?;
@@ -508,8 +519,8 @@ impl Slave {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
         let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
-            let info =
-                integer_variable(*vr).ok_or_else(|| unknown("Integer or Enumeration", *vr))?;
+            let info = integer_variable(*vr)
+                .ok_or_else(|| Failure::unknown_reference("Integer or Enumeration", *vr))?;
             self.check_settable(info)?;
             Self::check_value(info, *value as f64)?;
             candidate
@@ -522,7 +533,8 @@ impl Slave {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
         let mut candidate = self.core.settings;
         for (vr, value) in vrs.iter().zip(values) {
-            let info = boolean_variable(*vr).ok_or_else(|| unknown("Boolean", *vr))?;
+            let info =
+                boolean_variable(*vr).ok_or_else(|| Failure::unknown_reference("Boolean", *vr))?;
             self.check_settable(info)?;
             *candidate.boolean_mut(info.variable) = *value;
         }
@@ -697,31 +709,4 @@ fn real_variable_named(v: RealVariable) -> &'static VariableInfo<RealVariable> {
         .iter()
         .find(|info| info.variable == v)
         .expect("every RealVariable comes from the description")
-}
-
-fn unknown(kind: &str, vr: u32) -> Failure {
-    Failure::error(format!(
-        "{vr} is not the value reference of a {kind} variable"
-    ))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn errors_pass_unless_deselected() {
-        let quiet = LogFilter {
-            debug_logging: false,
-            enabled: [true; 5],
-        };
-        assert!(quiet.passes(Category::StatusError));
-        assert!(!quiet.passes(Category::Events));
-        let events_only = LogFilter {
-            debug_logging: true,
-            enabled: [true, false, false, false, false],
-        };
-        assert!(events_only.passes(Category::Events));
-        assert!(!events_only.passes(Category::StatusError));
-    }
 }

@@ -49,6 +49,23 @@ impl MachineState {
     }
 }
 
+/// The standard an instance was made by: its Instantiate export, and where FMI 2.0 and
+/// FMI 3.0 differ (logging, FMU states).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    pub fn instantiate(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2Instantiate",
+            Standard::Fmi3 => "fmi3InstantiateCoSimulation",
+        }
+    }
+}
+
 /// What a call does to the state machine (FMI 2.0, section 4.2.4, and the policy below).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Rule {

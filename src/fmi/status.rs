@@ -39,6 +39,20 @@ impl Category {
         }
     }
 
+    /// Its position in [`Category::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The categories that report a status (warning, discard, error, fatal) rather than
+    /// debug information.
+    pub fn is_status(self) -> bool {
+        match self {
+            Category::StatusWarning | Category::StatusError | Category::StatusFatal => true,
+            Category::Events | Category::All => false,
+        }
+    }
+
     pub fn from_name(name: &str) -> Option<Category> {
         Category::ALL.into_iter().find(|c| c.name() == name)
     }
@@ -75,6 +89,24 @@ impl Failure {
             status: Status::Discard,
             message: message.into(),
         }
+    }
+
+    /// A value reference that names no variable of the type the function takes.
+    pub fn unknown_reference(type_name: &str, vr: u32) -> Failure {
+        let article = match type_name.starts_with(['A', 'E', 'I', 'O']) {
+            true => "an",
+            false => "a",
+        };
+        Failure::error(format!(
+            "{vr} is not the value reference of {article} {type_name} variable"
+        ))
+    }
+
+    /// The same, for a type the unit has no variable of at all.
+    pub fn no_variables_of(type_name: &str, vr: u32) -> Failure {
+        let mut failure = Failure::unknown_reference(type_name, vr);
+        failure.message.push_str(" (there are none)");
+        failure
     }
 
     pub fn unsupported(why: &str) -> Failure {

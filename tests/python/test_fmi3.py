@@ -319,7 +319,7 @@ def test_malformed_calls_are_errors_that_name_the_mistake(fmi3_path):
          f"nValues = {PROFILE_POINTS - 1}, but the 1 value references hold {PROFILE_POINTS} values"),
         (lambda t: t.fmu.getFloat64([x + 1]), f"{x + 1} is not the value reference of a Float64 variable"),
         (lambda t: t.fmu.setFloat64([0], [1.0]), 'cannot set "time" (0): it is the independent variable'),
-        (lambda t: t.fmu.getInt32([x]), f"{x} is not the value reference of a Int32 variable"),
+        (lambda t: t.fmu.getInt32([x]), f"{x} is not the value reference of an Int32 variable"),
     ]:
         with Unit3(fmi3_path, name="malformed") as tire:
             with pytest.raises(FMICallException):
@@ -333,6 +333,43 @@ def test_malformed_calls_are_errors_that_name_the_mistake(fmi3_path):
             tire.fmu.exitInitializationMode()
             tire.time = 0.0
             tire.step(1e-3)
+
+
+def refused_step_logs(tire):
+    """The lines an fmi3Error (a step of 100 s, over the longest) logs; then a fresh start."""
+    tire.messages.clear()
+    with pytest.raises(FMICallException):
+        tire.fmu.doStep(tire.time, 100.0)
+    lines = list(tire.messages)
+    tire.fmu.reset()
+    tire.fmu.enterInitializationMode(startTime=0.0)
+    tire.fmu.exitInitializationMode()
+    tire.time = 0.0
+    return lines + tire.messages[len(lines):]
+
+
+def test_fmi3_debug_logging_switches_the_listed_categories_and_logs_only_those_on(fmi3_path):
+    # FMI 3.0, fmi3SetDebugLogging: the listed categories are switched, the others keep
+    # their switch; no categories switches all; a category that is off is not logged.
+    with Unit3(fmi3_path, name="logging") as tire:
+        tire.fmu.setDebugLogging(True, ["logEvents"])
+        lines = refused_step_logs(tire)
+        assert any(c == "logStatusError" and "communicationStepSize = 100" in m for _, c, m in lines), lines
+        assert any(c == "logEvents" for _, c, _ in lines), lines
+        tire.fmu.setDebugLogging(False, [])
+        assert refused_step_logs(tire) == []
+        tire.fmu.setDebugLogging(True, ["logStatusError"])
+        lines = refused_step_logs(tire)
+        assert [c for _, c, _ in lines] == ["logStatusError"], lines
+
+
+def test_a_blank_instance_name_is_refused(fmi3_path):
+    md = read_model_description(fmi3_path)
+    messages = []
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmi3_path), modelIdentifier="BrakeContact", instanceName=" \t")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        fmu.instantiate(logMessage=lambda _env, _status, _category, message: messages.append(message.decode()))
+    assert 'instanceName " \\t" is empty or only whitespace' in messages[-1], messages
 
 
 def test_a_selector_refuses_a_value_it_does_not_list(fmi3_path):

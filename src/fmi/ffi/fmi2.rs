@@ -4,9 +4,10 @@
 use std::ffi::{c_char, c_int, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::{log_line, text, texts, Handle};
-use crate::fmi::description::{GUID, MODEL_IDENTIFIER};
+use super::{log_line, text, Handle};
+use crate::fmi::description::MODEL_IDENTIFIER;
 use crate::fmi::slave::{LogSink, Slave};
+use crate::fmi::state::Standard;
 use crate::fmi::status::{Category, Failure, Status};
 use crate::fmi::types::*;
 
@@ -76,33 +77,25 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         let refuse = |why: String| {
             sink.emit(
-                "fmi2Instantiate",
+                Standard::Fmi2.instantiate(),
                 Status::Error,
                 Category::StatusError,
                 &why,
             );
             None
         };
-        if name.as_deref().is_none_or(str::is_empty) {
-            return refuse("instanceName is NULL or empty".into());
+        if let Some(why) = super::refuse_identity(name.as_deref(), guid.as_deref(), "GUID") {
+            return refuse(why);
         }
         if fmu_type != FMI2_COSIMULATION {
             return refuse(format!(
                 "fmuType {fmu_type} requested; {MODEL_IDENTIFIER} is a co-simulation FMU only"
             ));
         }
-        match guid {
-            Some(g) if g == GUID => {}
-            other => {
-                return refuse(format!(
-                    "GUID {other:?} does not match this binary's {GUID}"
-                ))
-            }
-        }
         Some(Slave::new(
             Box::new(sink),
             logging_on != FMI2_FALSE,
-            "fmi2Instantiate",
+            Standard::Fmi2,
         ))
     }));
     match made {
@@ -120,11 +113,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 fmi_export!(fmi2SetDebugLogging(logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) |slave| {
-    let categories = c_array!(categories, n);
-    // SAFETY: strings from the importer are NULL or NUL-terminated and valid during the call (FMI 2.0).
-    let names = unsafe { texts(categories)? };
-    let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    slave.set_debug_logging(logging_on != FMI2_FALSE, &names)
+    super::set_debug_logging(slave, logging_on != FMI2_FALSE, n, categories)
 });
 
 fmi_export!(fmi2SetupExperiment(_tolerance_defined: fmi2Boolean, _tolerance: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) |slave| {
@@ -145,19 +134,13 @@ fmi_export!(fmi2GetInteger(vr: *const fmi2ValueReference, n: usize, values: *mut
 });
 
 fmi_export!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, values: *mut fmi2Boolean) |slave| {
-    let (vr, values) = (c_array!(vr, n), c_array!(mut values, n));
-    for (r, v) in vr.iter().zip(values.iter_mut()) {
-        let mut b = [false];
-        slave.get_boolean(std::slice::from_ref(r), &mut b)?;
-        *v = if b[0] { FMI2_TRUE } else { FMI2_FALSE };
-    }
-    Ok(Status::Ok)
+    super::get_boolean(slave, c_array!(vr, n), c_array!(mut values, n), [FMI2_FALSE, FMI2_TRUE])
 });
 
 fmi_export!(fmi2GetString(vr: *const fmi2ValueReference, n: usize, _values: *mut fmi2String) |_slave| {
     match c_array!(vr, n).first() {
         None => Ok(Status::Ok),
-        Some(r) => Err(Failure::error(format!("{r} is not the value reference of a String variable (there are none)"))),
+        Some(&r) => Err(Failure::no_variables_of("String", r)),
     }
 });
 
@@ -177,7 +160,7 @@ fmi_export!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, values: *con
 fmi_export!(fmi2SetString(vr: *const fmi2ValueReference, n: usize, _values: *const fmi2String) |_slave| {
     match c_array!(vr, n).first() {
         None => Ok(Status::Ok),
-        Some(r) => Err(Failure::error(format!("{r} is not the value reference of a String variable (there are none)"))),
+        Some(&r) => Err(Failure::no_variables_of("String", r)),
     }
 });
 

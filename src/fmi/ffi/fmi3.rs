@@ -9,10 +9,11 @@
 use std::ffi::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::{log_line, text, texts, Handle};
+use super::{log_line, text, Handle};
 use crate::fmi::description::fmi3::{float64_reference, Float64Reference};
-use crate::fmi::description::{boolean_variable, integer_variable, GUID, MODEL_IDENTIFIER};
+use crate::fmi::description::{boolean_variable, integer_variable, MODEL_IDENTIFIER};
 use crate::fmi::slave::{LogSink, Slave};
+use crate::fmi::state::Standard;
 use crate::fmi::status::{Category, Failure, FmiResult, Status};
 use crate::fmi::types::*;
 
@@ -77,17 +78,14 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             environment: instance_environment,
         };
         let refuse = |why: String| {
-            let function = "fmi3InstantiateCoSimulation";
+            let function = Standard::Fmi3.instantiate();
             sink.emit(function, Status::Error, Category::StatusError, &why);
             None
         };
-        if name.as_deref().is_none_or(str::is_empty) {
-            return refuse("instanceName is NULL or empty".into());
-        }
-        if token.as_deref() != Some(GUID) {
-            return refuse(format!(
-                "instantiationToken {token:?} does not match this binary's {GUID}"
-            ));
+        if let Some(why) =
+            super::refuse_identity(name.as_deref(), token.as_deref(), "instantiationToken")
+        {
+            return refuse(why);
         }
         if event_mode_used != FMI3_FALSE {
             return refuse(
@@ -104,7 +102,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         Some(Slave::new(
             Box::new(sink),
             logging_on != FMI3_FALSE,
-            "fmi3InstantiateCoSimulation",
+            Standard::Fmi3,
         ))
     }));
     match made {
@@ -186,11 +184,7 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
 }
 
 fmi_export!(fmi3SetDebugLogging(logging_on: fmi3Boolean, n: usize, categories: *const fmi3String) |slave| {
-    let categories = c_array!(categories, n);
-    // SAFETY: strings from the importer are NULL or NUL-terminated and valid during the call (FMI 3.0).
-    let names = unsafe { texts(categories)? };
-    let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    slave.set_debug_logging(logging_on != FMI3_FALSE, &names)
+    super::set_debug_logging(slave, logging_on != FMI3_FALSE, n, categories)
 });
 
 fmi_export!(fmi3EnterInitializationMode(_tolerance_defined: fmi3Boolean, _tolerance: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) |slave| {
@@ -207,7 +201,7 @@ fn float64_values(vrs: &[fmi3ValueReference], n_values: usize) -> FmiResult<usiz
     let mut total = 0;
     for &vr in vrs {
         total += float64_reference(vr)
-            .ok_or_else(|| unknown("Float64", vr))?
+            .ok_or_else(|| Failure::unknown_reference("Float64", vr))?
             .values();
     }
     if total != n_values {
@@ -231,12 +225,6 @@ fn scalar_values(vrs: &[fmi3ValueReference], n_values: usize) -> FmiResult<()> {
     Ok(())
 }
 
-fn unknown(type_name: &str, vr: fmi3ValueReference) -> Failure {
-    Failure::error(format!(
-        "{vr} is not the value reference of a {type_name} variable"
-    ))
-}
-
 /// Every reference one of an Int32 (`integer_variable`) or Boolean variable, named in
 /// FMI 3.0's terms before the slave looks the values up.
 fn known(
@@ -245,7 +233,7 @@ fn known(
     lookup: impl Fn(u32) -> bool,
 ) -> FmiResult<()> {
     match vrs.iter().find(|&&r| !lookup(r)) {
-        Some(&r) => Err(unknown(type_name, r)),
+        Some(&r) => Err(Failure::unknown_reference(type_name, r)),
         None => Ok(()),
     }
 }
@@ -255,7 +243,7 @@ fmi_export!(fmi3GetFloat64(vr: *const fmi3ValueReference, n_vr: usize, values: *
     float64_values(vr, n_values)?;
     let mut rest = values;
     for &r in vr {
-        let reference = float64_reference(r).ok_or_else(|| unknown("Float64", r))?;
+        let reference = float64_reference(r).ok_or_else(|| Failure::unknown_reference("Float64", r))?;
         let (head, tail) = rest.split_at_mut(reference.values());
         match reference {
             Float64Reference::Time => head[0] = slave.last_successful_time(),
@@ -276,7 +264,7 @@ fmi_export!(fmi3SetFloat64(vr: *const fmi3ValueReference, n_vr: usize, values: *
     // The elements' references, so that the slave checks and commits all values at once.
     let mut elements = Vec::with_capacity(n_values);
     for &r in vr {
-        match float64_reference(r).ok_or_else(|| unknown("Float64", r))? {
+        match float64_reference(r).ok_or_else(|| Failure::unknown_reference("Float64", r))? {
             Float64Reference::Time => {
                 return Err(Failure::error(format!(
                     "cannot set \"time\" ({r}): it is the independent variable"
@@ -308,12 +296,7 @@ fmi_export!(fmi3GetBoolean(vr: *const fmi3ValueReference, n_vr: usize, values: *
     let (vr, values) = (c_array!(vr, n_vr), c_array!(mut values, n_values));
     scalar_values(vr, n_values)?;
     known("Boolean", vr, |r| boolean_variable(r).is_some())?;
-    for (r, v) in vr.iter().zip(values.iter_mut()) {
-        let mut b = [false];
-        slave.get_boolean(std::slice::from_ref(r), &mut b)?;
-        *v = if b[0] { FMI3_TRUE } else { FMI3_FALSE };
-    }
-    Ok(Status::Ok)
+    super::get_boolean(slave, vr, values, [FMI3_FALSE, FMI3_TRUE])
 });
 
 fmi_export!(fmi3SetBoolean(vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Boolean, n_values: usize) under FMI3_SET |slave| {
@@ -331,9 +314,7 @@ fn none_of(type_name: &str, vrs: &[fmi3ValueReference], n_values: usize) -> FmiR
         None => Err(Failure::error(format!(
             "nValues = {n_values}, but no value references were given"
         ))),
-        Some(&r) => Err(Failure::error(format!(
-            "{r} is not the value reference of a {type_name} variable (there are none)"
-        ))),
+        Some(&r) => Err(Failure::no_variables_of(type_name, r)),
     }
 }
 

@@ -15,6 +15,7 @@
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use super::description::GUID;
 use super::slave::Slave;
 use super::snapshot::{self, Snapshot};
 use super::state::{self, MachineState, Rule};
@@ -271,6 +272,49 @@ unsafe fn store_state(
     if let Some(new) = fill(unsafe { Snapshot::from_raw_mut(*slot) }) {
         *slot = new.into_raw();
     }
+}
+
+/// Why Instantiate (either standard) refuses its instanceName or its GUID
+/// (instantiationToken in FMI 3.0), if it does: FMI 3.0 asks for a name with a
+/// non-whitespace character, which FMI 2.0's "non-empty" is taken to mean too.
+fn refuse_identity(name: Option<&str>, token: Option<&str>, token_name: &str) -> Option<String> {
+    match name {
+        None => return Some("instanceName is NULL".into()),
+        Some(n) if n.trim().is_empty() => {
+            return Some(format!("instanceName {n:?} is empty or only whitespace"))
+        }
+        Some(_) => {}
+    }
+    (token != Some(GUID))
+        .then(|| format!("{token_name} {token:?} does not match this binary's {GUID}"))
+}
+
+/// SetDebugLogging of both standards (each converts its loggingOn).
+fn set_debug_logging(
+    slave: &mut Slave,
+    logging_on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> FmiResult {
+    let categories = c_array!(categories, n);
+    // SAFETY: the importer's strings are NULL or NUL-terminated and valid during the call.
+    let names = unsafe { texts(categories)? };
+    slave.set_debug_logging(logging_on, &names)
+}
+
+/// GetBoolean of both standards: `[false, true]` in the standard's C type.
+fn get_boolean<T: Copy>(
+    slave: &mut Slave,
+    vrs: &[u32],
+    values: &mut [T],
+    [no, yes]: [T; 2],
+) -> FmiResult {
+    for (r, v) in vrs.iter().zip(values.iter_mut()) {
+        let mut b = [false];
+        slave.get_boolean(std::slice::from_ref(r), &mut b)?;
+        *v = if b[0] { yes } else { no };
+    }
+    Ok(Status::Ok)
 }
 
 // The FMU-state functions, the same in both versions but for their names.
