@@ -28,15 +28,13 @@ pub trait LogSink {
 /// the switches the same way in both standards; which messages the switches hold back differs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LogFilter {
-    standard: Standard,
     on: [bool; Category::ALL.len()],
 }
 
 impl LogFilter {
     /// At instantiation the status categories are on and loggingOn sets the debug ones.
-    fn new(standard: Standard, logging_on: bool) -> LogFilter {
+    fn new(logging_on: bool) -> LogFilter {
         LogFilter {
-            standard,
             on: Category::ALL.map(|c| c.is_status() || logging_on),
         }
     }
@@ -52,9 +50,9 @@ impl LogFilter {
         }
     }
 
-    fn passes(&self, category: Category) -> bool {
+    fn passes(&self, standard: Standard, category: Category) -> bool {
         let on = self.on[category.index()] || self.on[Category::All.index()];
-        match self.standard {
+        match standard {
             // FMI 2.0 scopes loggingOn and fmi2SetDebugLogging to debug logging: the reports
             // of a status (warning, error, fatal) always reach the importer.
             Standard::Fmi2 => on || category.is_status(),
@@ -126,6 +124,7 @@ impl Outputs {
 
 pub struct Slave {
     sink: Box<dyn LogSink>,
+    standard: Standard,
     /// The export being run, named in front of its log lines.
     calling: &'static str,
     filter: LogFilter,
@@ -158,8 +157,9 @@ impl Slave {
     pub fn new(sink: Box<dyn LogSink>, logging_on: bool, standard: Standard) -> Slave {
         Slave {
             sink,
+            standard,
             calling: standard.instantiate(),
-            filter: LogFilter::new(standard, logging_on),
+            filter: LogFilter::new(logging_on),
             core: Snapshot::at_start(),
             outputs: None,
             rollback: None,
@@ -171,7 +171,7 @@ impl Slave {
     }
 
     pub fn log(&self, status: Status, category: Category, message: &str) {
-        if self.filter.passes(category) {
+        if self.filter.passes(self.standard, category) {
             self.sink.emit(self.calling, status, category, message);
         }
     }
@@ -659,7 +659,31 @@ impl Slave {
         target.clone_from(&self.core);
     }
 
-    /// fmi2SetFMUstate: the instance continues exactly as from the snapshot.
+    /// Whether this instance's standard can continue from `snapshot`. A state taken through
+    /// FMI 2.0 may hold what FMI 3.0 has not: StepFailed (FMI 3.0 has no state after a
+    /// discarded step but Step Mode) and input derivatives (FMI 3.0 Co-Simulation sets
+    /// none, so they would ramp the inputs on with no way to stop them).
+    pub fn check_restorable(&self, snapshot: &Snapshot) -> FmiResult<()> {
+        let fmi2_only = match self.standard {
+            Standard::Fmi2 => None,
+            Standard::Fmi3 if snapshot.state == MachineState::StepFailed => {
+                Some("it is in StepFailed, which FMI 3.0 has not")
+            }
+            Standard::Fmi3 if snapshot.input_rates != Inputs::default() => {
+                Some("it holds input derivatives (fmi2SetRealInputDerivatives), which FMI 3.0 Co-Simulation has not")
+            }
+            Standard::Fmi3 => None,
+        };
+        match fmi2_only {
+            Some(why) => Err(Failure::error(format!(
+                "the FMU state was taken through FMI 2.0 and {why}; nothing was restored"
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// SetFMUState (checked by [`Slave::check_restorable`]): the instance continues exactly
+    /// as from the snapshot.
     pub fn restore(&mut self, snapshot: &Snapshot) -> FmiResult {
         self.core.clone_from(snapshot);
         self.outputs = None;

@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi3 import FMU3Slave
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave, fmi3FMUState
 from fmpy.validation import validate_fmu
 
 from tire_fmu import TireFMU, selector
@@ -31,7 +32,8 @@ class Unit3:
     """One FMI 3.0 instance through fmpy's FMU3Slave, addressed by FMI 2.0 names: `contact.x[3]`
     is element 3 of the array `contact.x`."""
 
-    def __init__(self, fmi3_path, start_values=None, name="fmi3", start_time=0.0, stop_time=None, initialize=True):
+    def __init__(self, fmi3_path, start_values=None, name="fmi3", start_time=0.0, stop_time=None, initialize=True,
+                 unzip_directory=None):
         md = read_model_description(fmi3_path)
         self.variables = {v.name: v for v in md.modelVariables}
         self.messages = []
@@ -39,7 +41,7 @@ class Unit3:
         def log(_env, status, category, message):
             self.messages.append((status, category.decode(), message.decode(errors="replace")))
 
-        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmi3_path),
+        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzip_directory or extract(fmi3_path),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate(logMessage=log)
         for key, value in (start_values or {}).items():
@@ -284,6 +286,63 @@ def test_fmu_state_round_trip_and_serialization(fmu_path, fmi3_path):
         fmi2.time = saved_time
         assert run(fmi2, 50, 100) == first
         fmi2.fmu.freeFMUstate(restored)
+
+
+def test_deserialize_makes_a_new_state_whatever_the_variable_held(fmu_path, fmi3_path):
+    with Unit3(fmi3_path, integrated(fmu_path), name="deserialize") as tire:
+        tire.step(1e-3)
+        kept = tire.fmu.getFMUState()
+        data = tire.fmu.serializeFMUState(kept)
+        fx = tire.get("Fx")
+        tire.step(1e-3)
+        # Garbage in the variable (an importer's uninitialised one): written, never read.
+        fresh = tire.fmu.deserializeFMUState(data, fmi3FMUState(1))
+        assert fresh.value not in (None, 1)
+        # A live state in the variable: a new one comes back and the old one stays usable.
+        old = kept.value
+        again = tire.fmu.deserializeFMUState(data, kept)
+        assert again.value not in (None, old, fresh.value)
+        for state in [fresh, again, fmi3FMUState(old)]:
+            tire.fmu.setFMUState(state)
+            assert tire.get("Fx") == fx
+            tire.fmu.freeFMUState(state)
+
+
+def test_a_state_with_what_only_fmi2_has_is_refused_by_fmi3(fmu_path, fmi3_path):
+    # An FMI 2.0 instance of the FMI 3.0 unit's own library (the library exports both), so
+    # that its FMU states are handles the FMI 3.0 instance can be given.
+    md, unzipped = read_model_description(fmi3_path), extract(fmi3_path)
+    fmi2 = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="BrakeContact", instanceName="fmi2",
+                     libraryPath=str(Path(unzipped) / "binaries" / "x86_64-linux" / "BrakeContact.so"))
+    fmi2.instantiate()
+    fmi2.setupExperiment(startTime=0.0)
+    fmi2.enterInitializationMode()
+    fmi2.exitInitializationMode()
+    plain = fmi2.getFMUstate()
+    fz = next(v.valueReference for v in read_model_description(fmu_path).modelVariables if v.name == "Fz")
+    fmi2.setRealInputDerivatives([fz], [1], [1.0])
+    ramping = fmi2.getFMUstate()
+    fmi2.setRealInputDerivatives([fz], [1], [1e15])
+    with pytest.raises(FMICallException):
+        fmi2.doStep(0.0, 1e-3)  # the ramp leaves Fz's range: fmi2Discard, StepFailed
+    failed = fmi2.getFMUstate()
+    with Unit3(fmi3_path, name="fmi3", unzip_directory=unzipped) as tire:
+        fx = tire.get("Fx")
+        for state, why in [(failed, "it is in StepFailed, which FMI 3.0 has not"),
+                           (ramping, "it holds input derivatives (fmi2SetRealInputDerivatives)")]:
+            for function, call in [("fmi3SetFMUState", lambda: tire.fmu.setFMUState(state)),
+                                   ("fmi3DeserializeFMUState", lambda: tire.fmu.deserializeFMUState(fmi2.serializeFMUstate(state)))]:
+                tire.messages.clear()
+                with pytest.raises(FMICallException):
+                    call()
+                assert f"{function}: the FMU state was taken through FMI 2.0 and {why}" in tire.log(), tire.log()
+                assert tire.get("Fx") == fx, "nothing was restored"
+        # A state without them goes on in FMI 3.0.
+        tire.fmu.setFMUState(plain)
+        tire.fmu.doStep(0.0, 1e-3)
+    for state in [plain, ramping, failed]:
+        fmi2.freeFMUstate(state)
+    fmi2.freeInstance()
 
 
 def test_bad_values_are_refused_naming_variable_value_and_range_and_change_nothing(fmu_path, fmi3_path):

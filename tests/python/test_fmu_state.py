@@ -9,6 +9,7 @@ import zlib
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import fmi2FMUstate
 
 from tire_fmu import TireFMU, selector
 
@@ -69,6 +70,26 @@ def test_serialized_state_restores_into_another_instance(fmu_path):
         other.time = 40e-3
         assert run(other, 40, 60) == expected
         other.fmu.freeFMUstate(state)
+
+
+def test_deserialize_makes_a_new_state_whatever_the_variable_held(fmu_path):
+    data, expected = serialized_state(fmu_path)
+    with TireFMU(fmu_path, name="target") as other:
+        # Garbage in the variable (an importer's uninitialised one): written, never read.
+        fresh = other.fmu.deSerializeFMUstate(data, fmi2FMUstate(1))
+        assert fresh.value not in (None, 1)
+        # A live state in the variable: a new one comes back and the old one stays usable.
+        kept = other.fmu.getFMUstate()
+        old = kept.value
+        again = other.fmu.deSerializeFMUstate(data, kept)
+        assert again.value not in (None, old, fresh.value)
+        for state in [fresh, again]:
+            other.fmu.setFMUstate(state)
+            other.time = 40e-3
+            assert run(other, 40, 60) == expected
+            other.fmu.freeFMUstate(state)
+        other.fmu.setFMUstate(fmi2FMUstate(old))
+        other.fmu.freeFMUstate(fmi2FMUstate(old))
 
 
 def with_crc(body):

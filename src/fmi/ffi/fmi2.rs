@@ -176,8 +176,8 @@ fmi_export!(fmi2SerializeFMUstate(state: fmi2FMUstate, bytes: *mut fmi2Byte, siz
     super::serialize_state(state, bytes.cast(), size)
 });
 
-fmi_export!(fmi2DeSerializeFMUstate(bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) |_slave| {
-    super::deserialize_state(bytes.cast(), size, state)
+fmi_export!(fmi2DeSerializeFMUstate(bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) |slave| {
+    super::deserialize_state(slave, bytes.cast(), size, state)
 });
 
 fmi_export!(fmi2GetDirectionalDerivative(_unknown: *const fmi2ValueReference, _nu: usize, _known: *const fmi2ValueReference, _nk: usize, _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real) |_slave| {

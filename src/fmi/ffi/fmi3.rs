@@ -362,8 +362,8 @@ fmi_export!(fmi3SerializeFMUState(state: fmi3FMUState, bytes: *mut fmi3Byte, siz
     super::serialize_state(state, bytes, size)
 });
 
-fmi_export!(fmi3DeserializeFMUState(bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) |_slave| {
-    super::deserialize_state(bytes, size, state)
+fmi_export!(fmi3DeserializeFMUState(bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) |slave| {
+    super::deserialize_state(slave, bytes, size, state)
 });
 
 fmi_export!(fmi3DoStep(current: fmi3Float64, h: fmi3Float64, _no_set_prior: fmi3Boolean, event_handling_needed: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean, early_return: *mut fmi3Boolean, last_successful_time: *mut fmi3Float64) |slave| {

@@ -259,21 +259,6 @@ unsafe fn state_slot<'a>(slot: *mut *mut c_void) -> FmiResult<&'a mut *mut c_voi
     Ok(&mut unsafe { output(slot, 1, "the FMU-state pointer")? }[0])
 }
 
-/// Puts a state into the importer's variable: into the state it holds, if any (the standard
-/// lets the importer pass a previous state to be reused), or as a new one.
-///
-/// # Safety
-/// `*slot` is NULL or a state this FMU made and has not freed.
-unsafe fn store_state(
-    slot: &mut *mut c_void,
-    fill: impl FnOnce(Option<&mut Snapshot>) -> Option<Snapshot>,
-) {
-    // SAFETY: by the caller's contract; the importer uses the state for nothing else meanwhile.
-    if let Some(new) = fill(unsafe { Snapshot::from_raw_mut(*slot) }) {
-        *slot = new.into_raw();
-    }
-}
-
 /// Why Instantiate (either standard) refuses its instanceName or its GUID
 /// (instantiationToken in FMI 3.0), if it does: FMI 3.0 asks for a name with a
 /// non-whitespace character, which FMI 2.0's "non-empty" is taken to mean too.
@@ -320,23 +305,22 @@ fn get_boolean<T: Copy>(
 // The FMU-state functions, the same in both versions but for their names.
 
 fn get_state(slave: &mut Slave, state: *mut *mut c_void) -> FmiResult {
-    // SAFETY: the importer's FMU-state variable, holding NULL or a state of ours (FMI API).
+    // SAFETY: the importer's FMU-state variable (FMI API).
     let slot = unsafe { state_slot(state)? };
-    // SAFETY: the importer's variable holds NULL or one of our states (API contract).
-    unsafe {
-        store_state(slot, |existing| match existing {
-            Some(existing) => {
-                slave.snapshot_into(existing);
-                None
-            }
-            None => Some(slave.snapshot()),
-        })
-    };
+    // GetFMUState may be given a previous state to retake (the standard's reuse).
+    // SAFETY: for GetFMUState the variable holds NULL or a state this FMU made and has not
+    // freed (API contract); the importer uses it for nothing else meanwhile.
+    match unsafe { Snapshot::from_raw_mut(*slot) } {
+        Some(existing) => slave.snapshot_into(existing),
+        None => *slot = slave.snapshot().into_raw(),
+    }
     Ok(Status::Ok)
 }
 
 fn set_state(slave: &mut Slave, state: *mut c_void) -> FmiResult {
-    slave.restore(try_handle!(state => Snapshot))
+    let snapshot = try_handle!(state => Snapshot);
+    slave.check_restorable(snapshot)?;
+    slave.restore(snapshot)
 }
 
 fn free_state(state: *mut *mut c_void) -> FmiResult {
@@ -368,21 +352,21 @@ fn serialize_state(state: *mut c_void, bytes: *mut u8, size: usize) -> FmiResult
     Ok(Status::Ok)
 }
 
-fn deserialize_state(bytes: *const u8, size: usize, state: *mut *mut c_void) -> FmiResult {
-    // SAFETY: the importer's FMU-state variable, holding NULL or a state of ours (FMI API).
+/// Always a new state: the standard offers reuse for GetFMUState only, so the importer's
+/// variable is written, never read (it may be uninitialised; a state it held stays the
+/// importer's to free).
+fn deserialize_state(
+    slave: &Slave,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> FmiResult {
+    // SAFETY: the importer's FMU-state variable, writable during the call (FMI API).
     let slot = unsafe { state_slot(state)? };
     let snapshot = snapshot::deserialize(c_array!(bytes, size))
         .map_err(|why| Failure::error(format!("rejected: {why}")))?;
-    // SAFETY: the importer's variable holds NULL or one of our states (API contract).
-    unsafe {
-        store_state(slot, |existing| match existing {
-            Some(existing) => {
-                *existing = snapshot;
-                None
-            }
-            None => Some(snapshot),
-        })
-    };
+    slave.check_restorable(&snapshot)?;
+    *slot = snapshot.into_raw();
     Ok(Status::Ok)
 }
 
