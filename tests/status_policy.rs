@@ -41,6 +41,18 @@ fn instantiated() {
     assert_eq!(i.machine_state(), "Instantiated");
     assert_eq!(i.step(0.0, 1e-3), ERROR, "illegal: no change");
     assert_eq!(i.machine_state(), "Instantiated");
+    // FMI 2.0 has no Get before initialization (FMI 3.0 has: test_fmi3.py).
+    let mut fz = f64::NAN;
+    assert_eq!(
+        unsafe { (api.fmi2GetReal)(i.c, &vr("Fz"), 1, &mut fz) },
+        ERROR
+    );
+    assert!(
+        i.log.text().contains("fmi2GetReal: illegal call sequence"),
+        "{}",
+        i.log.text()
+    );
+    assert_eq!(i.machine_state(), "Instantiated");
     unsafe {
         assert_eq!(
             (api.fmi2SetupExperiment)(i.c, 0, 0.0, f64::NAN, 0, 0.0),

@@ -137,7 +137,7 @@ pub struct Slave {
 }
 
 /// Test builds only (`--features panic-probe`): setting this reference panics, to show that
-/// a panic inside an export becomes fmi2Fatal and a log line. Production builds have no trigger.
+/// a panic inside an export becomes the fatal status and a log line. Production builds have no trigger.
 #[cfg(feature = "panic-probe")]
 pub const PANIC_PROBE_VALUE_REFERENCE: u32 = 0xDEAD;
 
@@ -219,8 +219,8 @@ impl Slave {
             )));
         }
         if let Some(stop) = stop_time_s {
-            // An infinite stop would make a state that no FMU state restores (found by the
-            // call_sequence corpus once refusals were checked state by state).
+            // An infinite stop could not come back from a serialized FMU state, which holds
+            // finite times only.
             let ordered = stop >= start_time_s && stop.is_finite(); // false for NaN too
             if !ordered {
                 return Err(Failure::error(format!(
@@ -260,7 +260,7 @@ impl Slave {
     }
 
     /// The wheel spin beyond the declared range of `omega`: logged once per excursion,
-    /// fmi2Warning. The spin is not limited.
+    /// a warning. The spin is not limited.
     fn warn_spin_excursion(&self, spin_rad_per_s: f64, what: &str) -> Status {
         let i = self.core.settings.inputs;
         let omega = real_variable_named(OMEGA);
@@ -280,7 +280,7 @@ impl Slave {
         Status::Warning
     }
 
-    /// A contact beyond the validity limits: logged once per excursion, fmi2Warning.
+    /// A contact beyond the validity limits: logged once per excursion, a warning.
     fn warn_excursion(&self, x: &Excursion) -> Status {
         let i = self.core.settings.inputs;
         self.log(
@@ -375,7 +375,8 @@ impl Slave {
         Ok(Status::Ok)
     }
 
-    /// May this variable be set now (FMI 2.0 CS state table)?
+    /// May this variable be set now? (FMI 2.0's CS state table; FMI 3.0's agrees for the
+    /// causalities and variabilities the unit has.)
     fn check_settable<V>(&self, info: &VariableInfo<V>) -> FmiResult<()> {
         let allowed = match (info.causality, self.core.state) {
             (Causality::Output, _) => false,
@@ -649,7 +650,7 @@ impl Slave {
         self.core.time_s
     }
 
-    /// A complete snapshot (fmi2GetFMUstate).
+    /// A complete snapshot (GetFMUState of either standard).
     pub fn snapshot(&self) -> Snapshot {
         self.core.clone()
     }

@@ -66,26 +66,29 @@ impl Standard {
     }
 }
 
-/// What a call does to the state machine (FMI 2.0, section 4.2.4, and the policy below).
+/// What a call does to the state machine (FMI 2.0 section 4.2.4, FMI 3.0 section 4.2.1, and
+/// the policy below).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Rule {
     /// The states in which the function may be called, one bit per state.
     pub allowed: u32,
-    /// The state after fmi2OK or fmi2Warning; None keeps the state the body left (fmi2Reset
-    /// and fmi2SetFMUstate take the state of what they restore).
+    /// The state after OK or Warning; None keeps the state the body left (Reset and
+    /// SetFMUState take the state of what they restore).
     pub after_success: Option<MachineState>,
-    /// The state after fmi2Discard; None keeps the state.
+    /// The state after Discard; None keeps the state.
     pub after_discard: Option<MachineState>,
 }
 
-/// The status-to-state policy (`now` is the state the body left), applied by the export guard and nowhere else:
-/// - an illegal call sequence is refused before the function runs: fmi2Error, no change at all;
-/// - fmi2OK / fmi2Warning: the function's `after_success`;
-/// - fmi2Discard: `after_discard`; only fmi2DoStep moves (to StepFailed, with the time at the
-///   last completed step), a refused Set* value or an unavailable status keeps the state;
-/// - fmi2Error: the error state; the data are as before the call, so fmi2SetFMUstate or
-///   fmi2Reset continue from there;
-/// - fmi2Fatal (a caught panic): the fatal state, which only fmi2FreeInstance leaves.
+/// The status-to-state policy of both standards (`now` is the state the body left), applied
+/// by the export guard and nowhere else:
+/// - an illegal call sequence is refused before the function runs: Error, no change at all;
+/// - OK / Warning: the function's `after_success`;
+/// - Discard: `after_discard`; only fmi2DoStep moves (to StepFailed, with the time at the
+///   last completed step; fmi3DoStep stays in Step Mode), a refused Set* value or an
+///   unavailable status keeps the state;
+/// - Error: the error state; the data are as before the call, so SetFMUState or Reset
+///   continue from there;
+/// - Fatal (a caught panic): the fatal state, which only FreeInstance leaves.
 pub fn after(rule: &Rule, now: MachineState, status: Status) -> MachineState {
     match status {
         Status::Ok | Status::Warning => rule.after_success.unwrap_or(now),
@@ -200,34 +203,4 @@ pub mod rules {
     /// The functions for capabilities the unit does not have (events, clocks, Model
     /// Exchange, …): they run in every state but fatal and log why they fail.
     pub const UNSUPPORTED: Rule = stays(ANY);
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// FMI 2.0 (section 4.2.4) sends a discarded step to StepFailed; FMI 3.0 (section 4.2.1,
-    /// fmi3DoStep) lets it leave the FMU as before the call, in Step Mode.
-    #[test]
-    fn a_discarded_step_fails_in_fmi2_and_stays_in_step_mode_in_fmi3() {
-        let now = MachineState::StepComplete;
-        assert_eq!(
-            after(&rules::fmi2DoStep, now, Status::Discard),
-            MachineState::StepFailed
-        );
-        assert_eq!(after(&rules::fmi3DoStep, now, Status::Discard), now);
-        for rule in [rules::fmi2DoStep, rules::fmi3DoStep] {
-            assert_eq!(after(&rule, now, Status::Ok), now);
-            assert_eq!(after(&rule, now, Status::Error), MachineState::Error);
-        }
-    }
-
-    /// FMI 3.0 lists Get in Instantiated; FMI 2.0 does not.
-    #[test]
-    fn get_in_instantiated_only_in_fmi3() {
-        let instantiated = MachineState::Instantiated;
-        assert!(!instantiated.allows(rules::fmi2GetReal.allowed));
-        assert!(instantiated.allows(rules::FMI3_GET.allowed));
-        assert!(!MachineState::Fatal.allows(rules::FMI3_GET.allowed));
-    }
 }

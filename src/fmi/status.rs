@@ -1,6 +1,7 @@
 //! Status codes, log categories and the error value the safe layer returns.
 
-/// fmi2Status, as this FMU produces it (never received from C).
+/// fmi2Status and fmi3Status (the same values), as this FMU produces them (never received
+/// from C).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
     Ok = 0,

@@ -196,7 +196,9 @@ def test_table6_default_experiment_gives_the_fmi2_units_bits(fmu_path, fmi3_path
     assert np.all(r3["Fx"] < -2000)
 
 
-def test_table6_follows_the_physics_cores_steady_solver(fmu_path, fmi3_path, steady_reference):
+def test_stepping_reaches_the_physics_cores_steady_solution(fmu_path, fmi3_path, steady_reference):
+    # A consistency check: the FMI 3.0 unit, stepped at the default experiment's inputs,
+    # against the crate's own steady solver (not against the paper's values).
     reference = steady_reference()
     with Unit3(fmi3_path, {"init.steady": False}) as tire:
         omega = tire.get("omega")[0]
@@ -429,6 +431,16 @@ def test_a_blank_instance_name_is_refused(fmi3_path):
     with pytest.raises(Exception, match="Failed to instantiate"):
         fmu.instantiate(logMessage=lambda _env, _status, _category, message: messages.append(message.decode()))
     assert 'instanceName " \\t" is empty or only whitespace' in messages[-1], messages
+
+
+def test_get_is_allowed_before_initialization(fmi3_path):
+    # FMI 3.0 lists the getters in Instantiated (FMI 2.0 does not: status_policy.rs); the
+    # outputs come from the start values, as right after initialization.
+    with Unit3(fmi3_path, name="instantiated", initialize=False) as early:
+        fz, fx = early.get("Fz", "Fx")
+        assert fz == float(early.variables["Fz"].start)
+    with Unit3(fmi3_path, name="initialized") as tire:
+        assert [bits(x) for x in (fz, fx)] == [bits(x) for x in tire.get("Fz", "Fx")]
 
 
 def test_a_selector_refuses_a_value_it_does_not_list(fmi3_path):
