@@ -1,6 +1,7 @@
 //! Status codes, log categories and the error value the safe layer returns.
 
-/// fmi2Status, as this FMU produces it (never received from C).
+/// fmi2Status and fmi3Status (the same values), as this FMU produces them (never received
+/// from C).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
     Ok = 0,
@@ -36,6 +37,20 @@ impl Category {
             Category::StatusError => "logStatusError",
             Category::StatusFatal => "logStatusFatal",
             Category::All => "logAll",
+        }
+    }
+
+    /// Its position in [`Category::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The categories that report a status (warning, discard, error, fatal) rather than
+    /// debug information.
+    pub fn is_status(self) -> bool {
+        match self {
+            Category::StatusWarning | Category::StatusError | Category::StatusFatal => true,
+            Category::Events | Category::All => false,
         }
     }
 
@@ -75,6 +90,24 @@ impl Failure {
             status: Status::Discard,
             message: message.into(),
         }
+    }
+
+    /// A value reference that names no variable of the type the function takes.
+    pub fn unknown_reference(type_name: &str, vr: u32) -> Failure {
+        let article = match type_name.starts_with(['A', 'E', 'I', 'O']) {
+            true => "an",
+            false => "a",
+        };
+        Failure::error(format!(
+            "{vr} is not the value reference of {article} {type_name} variable"
+        ))
+    }
+
+    /// The same, for a type the unit has no variable of at all.
+    pub fn no_variables_of(type_name: &str, vr: u32) -> Failure {
+        let mut failure = Failure::unknown_reference(type_name, vr);
+        failure.message.push_str(" (there are none)");
+        failure
     }
 
     pub fn unsupported(why: &str) -> Failure {

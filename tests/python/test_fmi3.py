@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi3 import FMU3Slave
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave, fmi3FMUState
 from fmpy.validation import validate_fmu
 
 from tire_fmu import TireFMU, selector
@@ -31,7 +32,8 @@ class Unit3:
     """One FMI 3.0 instance through fmpy's FMU3Slave, addressed by FMI 2.0 names: `contact.x[3]`
     is element 3 of the array `contact.x`."""
 
-    def __init__(self, fmi3_path, start_values=None, name="fmi3", start_time=0.0, stop_time=None, initialize=True):
+    def __init__(self, fmi3_path, start_values=None, name="fmi3", start_time=0.0, stop_time=None, initialize=True,
+                 unzip_directory=None):
         md = read_model_description(fmi3_path)
         self.variables = {v.name: v for v in md.modelVariables}
         self.messages = []
@@ -39,7 +41,7 @@ class Unit3:
         def log(_env, status, category, message):
             self.messages.append((status, category.decode(), message.decode(errors="replace")))
 
-        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmi3_path),
+        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzip_directory or extract(fmi3_path),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate(logMessage=log)
         for key, value in (start_values or {}).items():
@@ -194,7 +196,9 @@ def test_table6_default_experiment_gives_the_fmi2_units_bits(fmu_path, fmi3_path
     assert np.all(r3["Fx"] < -2000)
 
 
-def test_table6_follows_the_physics_cores_steady_solver(fmu_path, fmi3_path, steady_reference):
+def test_stepping_reaches_the_physics_cores_steady_solution(fmu_path, fmi3_path, steady_reference):
+    # A consistency check: the FMI 3.0 unit, stepped at the default experiment's inputs,
+    # against the crate's own steady solver (not against the paper's values).
     reference = steady_reference()
     with Unit3(fmi3_path, {"init.steady": False}) as tire:
         omega = tire.get("omega")[0]
@@ -286,6 +290,63 @@ def test_fmu_state_round_trip_and_serialization(fmu_path, fmi3_path):
         fmi2.fmu.freeFMUstate(restored)
 
 
+def test_deserialize_makes_a_new_state_whatever_the_variable_held(fmu_path, fmi3_path):
+    with Unit3(fmi3_path, integrated(fmu_path), name="deserialize") as tire:
+        tire.step(1e-3)
+        kept = tire.fmu.getFMUState()
+        data = tire.fmu.serializeFMUState(kept)
+        fx = tire.get("Fx")
+        tire.step(1e-3)
+        # Garbage in the variable (an importer's uninitialised one): written, never read.
+        fresh = tire.fmu.deserializeFMUState(data, fmi3FMUState(1))
+        assert fresh.value not in (None, 1)
+        # A live state in the variable: a new one comes back and the old one stays usable.
+        old = kept.value
+        again = tire.fmu.deserializeFMUState(data, kept)
+        assert again.value not in (None, old, fresh.value)
+        for state in [fresh, again, fmi3FMUState(old)]:
+            tire.fmu.setFMUState(state)
+            assert tire.get("Fx") == fx
+            tire.fmu.freeFMUState(state)
+
+
+def test_a_state_with_what_only_fmi2_has_is_refused_by_fmi3(fmu_path, fmi3_path):
+    # An FMI 2.0 instance of the FMI 3.0 unit's own library (the library exports both), so
+    # that its FMU states are handles the FMI 3.0 instance can be given.
+    md, unzipped = read_model_description(fmi3_path), extract(fmi3_path)
+    fmi2 = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="BrakeContact", instanceName="fmi2",
+                     libraryPath=str(Path(unzipped) / "binaries" / "x86_64-linux" / "BrakeContact.so"))
+    fmi2.instantiate()
+    fmi2.setupExperiment(startTime=0.0)
+    fmi2.enterInitializationMode()
+    fmi2.exitInitializationMode()
+    plain = fmi2.getFMUstate()
+    fz = next(v.valueReference for v in read_model_description(fmu_path).modelVariables if v.name == "Fz")
+    fmi2.setRealInputDerivatives([fz], [1], [1.0])
+    ramping = fmi2.getFMUstate()
+    fmi2.setRealInputDerivatives([fz], [1], [1e15])
+    with pytest.raises(FMICallException):
+        fmi2.doStep(0.0, 1e-3)  # the ramp leaves Fz's range: fmi2Discard, StepFailed
+    failed = fmi2.getFMUstate()
+    with Unit3(fmi3_path, name="fmi3", unzip_directory=unzipped) as tire:
+        fx = tire.get("Fx")
+        for state, why in [(failed, "it is in StepFailed, which FMI 3.0 has not"),
+                           (ramping, "it holds input derivatives (fmi2SetRealInputDerivatives)")]:
+            for function, call in [("fmi3SetFMUState", lambda: tire.fmu.setFMUState(state)),
+                                   ("fmi3DeserializeFMUState", lambda: tire.fmu.deserializeFMUState(fmi2.serializeFMUstate(state)))]:
+                tire.messages.clear()
+                with pytest.raises(FMICallException):
+                    call()
+                assert f"{function}: the FMU state was taken through FMI 2.0 and {why}" in tire.log(), tire.log()
+                assert tire.get("Fx") == fx, "nothing was restored"
+        # A state without them goes on in FMI 3.0.
+        tire.fmu.setFMUState(plain)
+        tire.fmu.doStep(0.0, 1e-3)
+    for state in [plain, ramping, failed]:
+        fmi2.freeFMUstate(state)
+    fmi2.freeInstance()
+
+
 def test_bad_values_are_refused_naming_variable_value_and_range_and_change_nothing(fmu_path, fmi3_path):
     with Unit3(fmi3_path, name="refusing") as tire, Unit3(fmi3_path, name="untouched") as reference:
         for name, bad, logged in [("Fz", 2e6, "Fz = 2000000 rejected"), ("friction.mu0", math.nan, "friction.mu0 = NaN rejected"),
@@ -319,7 +380,7 @@ def test_malformed_calls_are_errors_that_name_the_mistake(fmi3_path):
          f"nValues = {PROFILE_POINTS - 1}, but the 1 value references hold {PROFILE_POINTS} values"),
         (lambda t: t.fmu.getFloat64([x + 1]), f"{x + 1} is not the value reference of a Float64 variable"),
         (lambda t: t.fmu.setFloat64([0], [1.0]), 'cannot set "time" (0): it is the independent variable'),
-        (lambda t: t.fmu.getInt32([x]), f"{x} is not the value reference of a Int32 variable"),
+        (lambda t: t.fmu.getInt32([x]), f"{x} is not the value reference of an Int32 variable"),
     ]:
         with Unit3(fmi3_path, name="malformed") as tire:
             with pytest.raises(FMICallException):
@@ -333,6 +394,53 @@ def test_malformed_calls_are_errors_that_name_the_mistake(fmi3_path):
             tire.fmu.exitInitializationMode()
             tire.time = 0.0
             tire.step(1e-3)
+
+
+def refused_step_logs(tire):
+    """The lines an fmi3Error (a step of 100 s, over the longest) logs; then a fresh start."""
+    tire.messages.clear()
+    with pytest.raises(FMICallException):
+        tire.fmu.doStep(tire.time, 100.0)
+    lines = list(tire.messages)
+    tire.fmu.reset()
+    tire.fmu.enterInitializationMode(startTime=0.0)
+    tire.fmu.exitInitializationMode()
+    tire.time = 0.0
+    return lines + tire.messages[len(lines):]
+
+
+def test_fmi3_debug_logging_switches_the_listed_categories_and_logs_only_those_on(fmi3_path):
+    # FMI 3.0, fmi3SetDebugLogging: the listed categories are switched, the others keep
+    # their switch; no categories switches all; a category that is off is not logged.
+    with Unit3(fmi3_path, name="logging") as tire:
+        tire.fmu.setDebugLogging(True, ["logEvents"])
+        lines = refused_step_logs(tire)
+        assert any(c == "logStatusError" and "communicationStepSize = 100" in m for _, c, m in lines), lines
+        assert any(c == "logEvents" for _, c, _ in lines), lines
+        tire.fmu.setDebugLogging(False, [])
+        assert refused_step_logs(tire) == []
+        tire.fmu.setDebugLogging(True, ["logStatusError"])
+        lines = refused_step_logs(tire)
+        assert [c for _, c, _ in lines] == ["logStatusError"], lines
+
+
+def test_a_blank_instance_name_is_refused(fmi3_path):
+    md = read_model_description(fmi3_path)
+    messages = []
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmi3_path), modelIdentifier="BrakeContact", instanceName=" \t")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        fmu.instantiate(logMessage=lambda _env, _status, _category, message: messages.append(message.decode()))
+    assert 'instanceName " \\t" is empty or only whitespace' in messages[-1], messages
+
+
+def test_get_is_allowed_before_initialization(fmi3_path):
+    # FMI 3.0 lists the getters in Instantiated (FMI 2.0 does not: status_policy.rs); the
+    # outputs come from the start values, as right after initialization.
+    with Unit3(fmi3_path, name="instantiated", initialize=False) as early:
+        fz, fx = early.get("Fz", "Fx")
+        assert fz == float(early.variables["Fz"].start)
+    with Unit3(fmi3_path, name="initialized") as tire:
+        assert [bits(x) for x in (fz, fx)] == [bits(x) for x in tire.get("Fz", "Fx")]
 
 
 def test_a_selector_refuses_a_value_it_does_not_list(fmi3_path):
